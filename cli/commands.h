@@ -1,0 +1,25 @@
+#pragma once
+// Each subcommand registers its options on the app and returns the exit code it will give.
+// Exit codes: 0 done, 2 bad input, 3 no path, 4 search limit reached, 1 other failures.
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace liondance::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitNoPath = 3;
+inline constexpr int kExitGaveUp = 4;
+
+// Registers the subcommand; the returned function runs it once the command line is parsed.
+using Runner = std::function<int()>;
+Runner add_plan_command(CLI::App& app);
+Runner add_piles_command(CLI::App& app);
+Runner add_version_command(CLI::App& app);
+
+}  // namespace liondance::cli

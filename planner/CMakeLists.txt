@@ -1,0 +1,12 @@
+add_library(liondance_planner
+  configuration.cpp
+  field.cpp
+  layout.cpp
+  legality.cpp
+  plan_svg.cpp
+  search.cpp
+)
+add_library(liondance::planner ALIAS liondance_planner)
+target_include_directories(liondance_planner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(liondance_planner PUBLIC liondance::core)
+liondance_target_defaults(liondance_planner)

@@ -1,0 +1,39 @@
+#pragma once
+// The pile arrangement module: generated pole sets with a legal start and goal, always
+// solvable (checked with the planner before they are returned).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/configuration.h"
+#include "planner/limits.h"
+#include "planner/pile.h"
+
+namespace liondance::planner {
+
+enum class LayoutKind { kCompetition, kGrid, kQuincunx, kRandom };
+
+const char* layout_name(LayoutKind k);  // "competition", "grid", "quincunx", "random"
+std::optional<LayoutKind> layout_from_name(const std::string& name);
+
+struct LayoutOptions {
+  LayoutKind kind = LayoutKind::kCompetition;
+  int count = 0;           // number of piles; 0 takes the layout's default (competition: 21)
+  std::uint64_t seed = 1;  // same seed, same layout, on every machine
+  int tall = 0;            // poles on the way raised into obstacles (the paper's Figure 8)
+};
+
+struct Layout {
+  Piles piles;
+  Configuration start;
+  Configuration goal;
+  std::vector<PileIndex> raised;  // the piles --tall made into obstacles
+};
+
+// Throws std::invalid_argument for impossible options (e.g. a count too small for the
+// layout) and std::runtime_error if no solvable layout was found for this seed.
+Layout generate_layout(const LayoutOptions& options, const Limits& limits = {});
+
+}  // namespace liondance::planner

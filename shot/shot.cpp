@@ -1,0 +1,1 @@
+#include "shot/shot.h"

@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# liondance_test(name SOURCES... LIBS ...): one GoogleTest binary per module, in CTest.
+function(liondance_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    LIONDANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LIONDANCE_BINARY="$<TARGET_FILE:liondance>")
+  liondance_target_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(planner)
+add_subdirectory(shot)
+add_subdirectory(cli)
+add_subdirectory(render)
+add_subdirectory(anim)

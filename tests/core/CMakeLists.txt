@@ -1,0 +1,1 @@
+liondance_test(core_test SOURCES atomic_file_test.cpp LIBS liondance::core)
