@@ -1,1 +1,7 @@
-# planner tests
+liondance_test(planner_test
+  SOURCES
+    legality_test.cpp
+    search_test.cpp
+    layout_test.cpp
+    plan_svg_test.cpp
+  LIBS liondance::planner)
