@@ -1,1 +1,382 @@
+// The search against an independent brute-force solver on many small random fields, and the
+// paper's Figure 8 (a raised pile is walked around).
+
+#include "planner/search.h"
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <queue>
+#include <cstdio>
+#include <random>
+
+#include "planner/legality.h"
+
+namespace lp = liondance::planner;
+
+namespace {
+
+// ---- An independent reading of the rules (docs/planner.md), written from the spec. ----
+
+struct P {
+  double x, y, z;
+};
+
+bool legal(const std::vector<P>& p, const lp::Limits& l, const std::array<int, 4>& q) {
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (q[i] == q[j]) return false;
+  const P &a = p[q[0]], &b = p[q[1]], &c = p[q[2]], &d = p[q[3]];
+  double hx = (a.x + b.x) / 2, hy = (a.y + b.y) / 2, tx = (c.x + d.x) / 2, ty = (c.y + d.y) / 2;
+  double sep = std::hypot(hx - tx, hy - ty);
+  if (sep < l.min_separation || sep > l.max_separation) return false;
+  double dx = (hx - tx) / sep, dy = (hy - ty) / sep;
+  for (const P* head : {&a, &b})
+    for (const P* tail : {&c, &d})
+      if ((head->x - tail->x) * dx + (head->y - tail->y) * dy <= 0) return false;
+  for (auto [left, right] : {std::pair{&a, &b}, std::pair{&c, &d}}) {
+    double spread = std::hypot(left->x - right->x, left->y - right->y);
+    if (spread < l.min_spread || spread > l.max_spread) return false;
+    if (std::abs(left->z - right->z) > l.max_height_gap) return false;
+    if (dx * (left->y - right->y) - dy * (left->x - right->x) <= 0) return false;
+  }
+  return true;
+}
+
+bool step_ok(const std::vector<P>& p, const lp::Limits& l, int from, int to) {
+  double reach = std::hypot(p[to].x - p[from].x, p[to].y - p[from].y);
+  double dz = p[to].z - p[from].z;
+  return reach <= l.max_step && dz <= l.max_step_up && -dz <= l.max_step_down;
+}
+
+double posture(const std::vector<P>& p, const lp::Limits& l, const std::array<int, 4>& q) {
+  auto dev = [](double v, double lo, double easy, double hi) {
+    double t = v < easy ? (easy - v) / (easy - lo) : (v - easy) / (hi - easy);
+    return std::min(t, 1.0) * std::min(t, 1.0);
+  };
+  double easy_spread = l.min_spread + (l.max_spread - l.min_spread) / 3;
+  double easy_sep = (l.min_separation + l.max_separation) / 2;
+  double cost = 0;
+  for (int dancer = 0; dancer < 2; ++dancer) {
+    const P &left = p[q[2 * dancer]], &right = p[q[2 * dancer + 1]];
+    cost += dev(std::hypot(left.x - right.x, left.y - right.y), l.min_spread, easy_spread,
+                l.max_spread);
+    double gap = std::min(std::abs(left.z - right.z) / l.max_height_gap, 1.0);
+    cost += 0.5 * gap * gap;
+  }
+  double hx = (p[q[0]].x + p[q[1]].x) / 2, hy = (p[q[0]].y + p[q[1]].y) / 2;
+  double tx = (p[q[2]].x + p[q[3]].x) / 2, ty = (p[q[2]].y + p[q[3]].y) / 2;
+  return cost + dev(std::hypot(hx - tx, hy - ty), l.min_separation, easy_sep, l.max_separation);
+}
+
+double step_cost(const std::vector<P>& p, const lp::Limits& l, const lp::CostWeights& w,
+                 int from, int to, const std::array<int, 4>& next) {
+  return w.step + w.distance * std::hypot(p[to].x - p[from].x, p[to].y - p[from].y) +
+         w.climb * std::abs(p[to].z - p[from].z) + w.posture * posture(p, l, next);
+}
+
+// Dijkstra over every configuration: the optimum, or infinity when there is no path.
+double brute_force(const std::vector<P>& p, const lp::Limits& l, const lp::CostWeights& w,
+                   std::array<int, 4> start, std::array<int, 4> goal) {
+  const int n = int(p.size());
+  auto index = [n](const std::array<int, 4>& q) {
+    return ((q[0] * n + q[1]) * n + q[2]) * n + q[3];
+  };
+  std::vector<double> dist(std::size_t(n) * n * n * n, INFINITY);
+  using Item = std::pair<double, std::array<int, 4>>;
+  auto later = [](const Item& a, const Item& b) { return a.first > b.first; };
+  std::priority_queue<Item, std::vector<Item>, decltype(later)> open(later);
+  dist[index(start)] = 0;
+  open.push({0.0, start});
+  while (!open.empty()) {
+    auto [d, q] = open.top();
+    open.pop();
+    if (d > dist[index(q)]) continue;
+    if (q == goal) return d;
+    for (int leg = 0; leg < 4; ++leg)
+      for (int to = 0; to < n; ++to) {
+        if (to == q[leg] || !step_ok(p, l, q[leg], to)) continue;
+        auto next = q;
+        next[leg] = to;
+        if (!legal(p, l, next)) continue;
+        double nd = d + step_cost(p, l, w, q[leg], to, next);
+        if (nd < dist[index(next)]) {
+          dist[index(next)] = nd;
+          open.push({nd, next});
+        }
+      }
+  }
+  return INFINITY;
+}
+
+// Every configuration legal and every transition one legal step, by the rules above; returns
+// the plan's cost under the documented cost.
+double check_plan(const std::vector<P>& p, const lp::Limits& l, const lp::CostWeights& w,
+                  const lp::Plan& plan, const lp::Configuration& start,
+                  const lp::Configuration& goal) {
+  auto arr = [](const lp::Configuration& c) {
+    return std::array<int, 4>{int(c[0]), int(c[1]), int(c[2]), int(c[3])};
+  };
+  EXPECT_FALSE(plan.configurations.empty());
+  if (plan.configurations.empty()) return INFINITY;
+  EXPECT_EQ(plan.configurations.front(), start);
+  EXPECT_EQ(plan.configurations.back(), goal);
+  double cost = 0;
+  for (std::size_t i = 0; i < plan.configurations.size(); ++i) {
+    auto q = arr(plan.configurations[i]);
+    EXPECT_TRUE(legal(p, l, q)) << "configuration " << i << " illegal";
+    if (i == 0) continue;
+    auto prev = arr(plan.configurations[i - 1]);
+    int moved = 0, leg = 0;
+    for (int k = 0; k < 4; ++k)
+      if (prev[k] != q[k]) ++moved, leg = k;
+    EXPECT_EQ(moved, 1) << "transition " << i;
+    EXPECT_TRUE(step_ok(p, l, prev[leg], q[leg])) << "transition " << i;
+    cost += step_cost(p, l, w, prev[leg], q[leg], q);
+  }
+  return cost;
+}
+
+double uniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+
+struct Instance {
+  lp::Piles piles;
+  std::vector<P> p;
+  std::vector<std::array<int, 4>> legal_configurations;
+};
+
+// n piles scattered over a small patch, plates never closer than 0.4 m.
+Instance random_instance(std::mt19937_64& rng, int n, const lp::Limits& l) {
+  Instance in;
+  while (int(in.piles.size()) < n) {
+    double x = 2.6 * uniform(rng), y = 1.3 * uniform(rng), z = 1.0 + 0.8 * uniform(rng);
+    bool clear = true;
+    for (const auto& q : in.piles) clear = clear && std::hypot(q.x - x, q.y - y) >= 0.4;
+    if (!clear) continue;
+    in.piles.push_back({x, y, z, 0.15});
+    in.p.push_back({x, y, z});
+  }
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c)
+        for (int d = 0; d < n; ++d)
+          if (legal(in.p, l, {a, b, c, d})) in.legal_configurations.push_back({a, b, c, d});
+  return in;
+}
+
+lp::Configuration to_config(const std::array<int, 4>& a) {
+  return {{lp::PileIndex(a[0]), lp::PileIndex(a[1]), lp::PileIndex(a[2]), lp::PileIndex(a[3])}};
+}
+
+}  // namespace
+
+TEST(Search, MatchesBruteForceOnRandomFields) {
+  const lp::Limits limits;
+  const lp::CostWeights weights;
+  std::mt19937_64 rng(20261212);
+  int found = 0, no_path = 0, instances = 0;
+  std::size_t longest = 0;
+  while (instances < 300) {
+    Instance in = random_instance(rng, 9 + int(rng() % 4), limits);
+    if (in.legal_configurations.size() < 2) continue;
+    ++instances;
+    auto pick = [&] { return in.legal_configurations[rng() % in.legal_configurations.size()]; };
+    auto s = pick(), g = pick();
+    double optimum = brute_force(in.p, limits, weights, s, g);
+    lp::Planner planner(in.piles, limits, weights);
+    const lp::Configuration start = to_config(s), goal = to_config(g);
+    SCOPED_TRACE("instance " + std::to_string(instances) + " start " + lp::to_string(start) +
+                 " goal " + lp::to_string(goal));
+
+    lp::Plan astar = planner.plan(start, goal, {lp::Algorithm::kAStar});
+    lp::Plan weighted = planner.plan(start, goal, {lp::Algorithm::kWeightedAStar, 1.5});
+    lp::Plan bfp = planner.plan(start, goal, {lp::Algorithm::kBestFirst});
+    if (std::isinf(optimum)) {
+      ++no_path;
+      for (const lp::Plan* plan : {&astar, &weighted, &bfp}) {
+        EXPECT_EQ(plan->status, lp::PlanStatus::kNoPath) << lp::algorithm_name(plan->algorithm);
+        EXPECT_FALSE(plan->reason.empty());
+      }
+      continue;
+    }
+    ++found;
+    ASSERT_EQ(astar.status, lp::PlanStatus::kFound);
+    longest = std::max(longest, astar.configurations.size());
+    EXPECT_NEAR(check_plan(in.p, limits, weights, astar, start, goal), optimum, 1e-9);
+    EXPECT_NEAR(astar.cost, optimum, 1e-9);
+    ASSERT_EQ(weighted.status, lp::PlanStatus::kFound);
+    double wc = check_plan(in.p, limits, weights, weighted, start, goal);
+    EXPECT_NEAR(weighted.cost, wc, 1e-9);
+    EXPECT_LE(wc, 1.5 * optimum + 1e-9);
+    EXPECT_GE(wc, optimum - 1e-9);
+    ASSERT_EQ(bfp.status, lp::PlanStatus::kFound);
+    EXPECT_NEAR(bfp.cost, check_plan(in.p, limits, weights, bfp, start, goal), 1e-9);
+  }
+  RecordProperty("found", found);
+  RecordProperty("no_path", no_path);
+  std::printf("brute force: %d instances with a path (longest %zu configurations), %d without\n",
+              found, longest, no_path);
+  // The sample must exercise both answers, or the comparison proves little.
+  EXPECT_GE(found, 60);
+  EXPECT_GE(no_path, 20);
+  EXPECT_GE(longest, 6u);
+}
+
+TEST(Search, HeuristicIsAdmissibleAndConsistentAlongOptimalPlans) {
+  const lp::Limits limits;
+  std::mt19937_64 rng(7);
+  int checked = 0;
+  for (int i = 0; i < 200; ++i) {
+    Instance in = random_instance(rng, 9, limits);
+    if (in.legal_configurations.size() < 2) continue;
+    auto s = in.legal_configurations[rng() % in.legal_configurations.size()];
+    auto g = in.legal_configurations[rng() % in.legal_configurations.size()];
+    lp::Planner planner(in.piles, limits);
+    lp::Plan plan = planner.plan(to_config(s), to_config(g), {lp::Algorithm::kAStar});
+    if (plan.status != lp::PlanStatus::kFound) continue;
+    const auto& c = plan.configurations;
+    double to_go = plan.cost;
+    for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+      double step = planner.step_cost(c[k], c[k + 1]);
+      EXPECT_LE(planner.heuristic(c[k], to_config(g)), to_go + 1e-9);
+      EXPECT_LE(planner.heuristic(c[k], to_config(g)),
+                step + planner.heuristic(c[k + 1], to_config(g)) + 1e-9);
+      to_go -= step;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+
+namespace {
+
+// A lane three plates wide along +x, 0.6 m between columns, all plates at 1.5 m.
+lp::Piles lane(int columns) {
+  lp::Piles piles;
+  for (int c = 0; c < columns; ++c)
+    for (double y : {0.45, 0.0, -0.45}) piles.push_back({0.6 * c, y, 1.5, 0.19});
+  return piles;
+}
+lp::PileIndex at(int column, int row) { return lp::PileIndex(3 * column + row); }
+
+}  // namespace
+
+TEST(Search, RaisedPileOnThePlanIsWalkedAround) {
+  lp::Piles piles = lane(10);
+  // Head feet on column 2, tail feet on column 0; rows 0 (left, +y) and 2 (right).
+  const lp::Configuration start{{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}};
+  const lp::Configuration goal{{at(9, 0), at(9, 2), at(7, 0), at(7, 2)}};
+  lp::Planner first(piles, {});
+  lp::Plan before = first.plan(start, goal, {lp::Algorithm::kAStar});
+  ASSERT_EQ(before.status, lp::PlanStatus::kFound);
+
+  // Raise a pile the plan stands on (not a start or goal pile) far beyond max_step_up.
+  lp::PileIndex raised = lp::PileIndex(-1);
+  for (const auto& q : before.configurations)
+    for (int k = 0; k < 4; ++k) {
+      bool endpoint = std::count(start.legs.begin(), start.legs.end(), q[k]) ||
+                      std::count(goal.legs.begin(), goal.legs.end(), q[k]);
+      if (!endpoint && raised == lp::PileIndex(-1)) raised = q[k];
+    }
+  ASSERT_NE(raised, lp::PileIndex(-1));
+  piles[raised].height += 1.2;
+
+  lp::Planner second(piles, {});
+  lp::Plan after = second.plan(start, goal, {lp::Algorithm::kAStar});
+  ASSERT_EQ(after.status, lp::PlanStatus::kFound) << after.reason;
+  for (std::size_t i = 0; i < after.configurations.size(); ++i) {
+    const auto& q = after.configurations[i];
+    EXPECT_EQ(std::count(q.legs.begin(), q.legs.end(), raised), 0) << "step " << i;
+    EXPECT_TRUE(lp::check_configuration(piles, {}, q).empty());
+    if (i > 0) {
+      EXPECT_TRUE(lp::check_transition(piles, {}, after.configurations[i - 1], q).empty());
+    }
+  }
+  EXPECT_GE(after.cost, before.cost);
+}
+
+TEST(Search, IllegalStartOrGoalIsReportedWithTheFailingCondition) {
+  lp::Piles piles = lane(6);
+  lp::Planner planner(piles, {});
+  // Head feet swapped: L6.
+  lp::Plan p = planner.plan({{at(2, 2), at(2, 0), at(0, 0), at(0, 2)}},
+                            {{at(5, 0), at(5, 2), at(3, 0), at(3, 2)}});
+  EXPECT_EQ(p.status, lp::PlanStatus::kNoPath);
+  EXPECT_NE(p.reason.find("start"), std::string::npos) << p.reason;
+  EXPECT_NE(p.reason.find("L6"), std::string::npos) << p.reason;
+  EXPECT_EQ(p.expanded, 0u);
+  // Goal with the dancers 3 m apart: L5.
+  p = planner.plan({{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}},
+                   {{at(5, 0), at(5, 2), at(0, 0), at(0, 2)}});
+  EXPECT_NE(p.reason.find("goal"), std::string::npos) << p.reason;
+  EXPECT_NE(p.reason.find("L5"), std::string::npos) << p.reason;
+}
+
+TEST(Search, UnreachableGoalPileEndsAtOnceNamingTheLeg) {
+  lp::Piles piles = lane(6);
+  // A second lane 3 m further on: nothing joins the two.
+  for (int c = 0; c < 3; ++c)
+    for (double y : {0.45, 0.0, -0.45}) piles.push_back({6.0 + 0.6 * c, y, 1.5, 0.19});
+  lp::Planner planner(piles, {});
+  lp::Plan p = planner.plan({{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}},
+                            {{at(8, 0), at(8, 2), at(6, 0), at(6, 2)}});
+  EXPECT_EQ(p.status, lp::PlanStatus::kNoPath);
+  EXPECT_EQ(p.expanded, 0u);
+  EXPECT_NE(p.reason.find("leg 1 (head-left) can never reach"), std::string::npos) << p.reason;
+}
+
+TEST(Search, ExhaustedSearchNamesTheClosestConfigurationAndWhatBlocksIt) {
+  // Two wide ends joined by a single file of plates: every foot can walk the file alone, but
+  // a dancer's two feet on one line are always crossed (L6), so the lion cannot pass.
+  lp::Piles piles;
+  for (int c = 0; c < 3; ++c)
+    for (double y : {0.3, -0.3}) piles.push_back({0.6 * c, y, 1.5, 0.19});
+  for (int c = 3; c < 7; ++c) piles.push_back({0.6 * c, 0.0, 1.5, 0.19});
+  for (int c = 7; c < 10; ++c)
+    for (double y : {0.3, -0.3}) piles.push_back({0.6 * c, y, 1.5, 0.19});
+  const lp::Configuration start{{4, 5, 0, 1}};
+  const lp::PileIndex g0 = lp::PileIndex(piles.size() - 6);
+  const lp::Configuration goal{{g0 + 4, g0 + 5, g0 + 0, g0 + 1}};
+  ASSERT_TRUE(lp::is_legal(piles, {}, start));
+  ASSERT_TRUE(lp::is_legal(piles, {}, goal));
+  for (auto algorithm : {lp::Algorithm::kBestFirst, lp::Algorithm::kAStar}) {
+    lp::Planner planner(piles, {});
+    lp::Plan p = planner.plan(start, goal, {algorithm});
+    EXPECT_EQ(p.status, lp::PlanStatus::kNoPath);
+    ASSERT_TRUE(p.closest.has_value());
+    EXPECT_TRUE(lp::is_legal(piles, {}, *p.closest));
+    EXPECT_LT(p.expanded, 1000u);
+    EXPECT_NE(p.reason.find("closest"), std::string::npos) << p.reason;
+    EXPECT_NE(p.reason.find("Leg 1 (head-left)"), std::string::npos) << p.reason;
+  }
+}
+
+TEST(Search, GivesUpAtTheExpansionLimit) {
+  lp::Piles piles = lane(10);
+  lp::Planner planner(piles, {});
+  lp::SearchOptions options{lp::Algorithm::kAStar};
+  options.max_expansions = 3;
+  lp::Plan p = planner.plan({{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}},
+                            {{at(9, 0), at(9, 2), at(7, 0), at(7, 2)}}, options);
+  EXPECT_EQ(p.status, lp::PlanStatus::kGaveUp);
+  EXPECT_NE(p.reason.find("max_expansions"), std::string::npos);
+}
+
+TEST(Search, SamePlanEveryTimeAndFromAReusedPlanner) {
+  lp::Piles piles = lane(10);
+  lp::Planner planner(piles, {});
+  const lp::Configuration start{{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}};
+  const lp::Configuration goal{{at(9, 0), at(9, 2), at(7, 0), at(7, 2)}};
+  for (auto algorithm :
+       {lp::Algorithm::kBestFirst, lp::Algorithm::kAStar, lp::Algorithm::kWeightedAStar}) {
+    lp::Plan a = planner.plan(start, goal, {algorithm});
+    lp::Plan b = planner.plan(start, goal, {algorithm});
+    lp::Plan c = lp::Planner(piles, {}).plan(start, goal, {algorithm});
+    EXPECT_EQ(a.configurations, b.configurations);
+    EXPECT_EQ(a.configurations, c.configurations);
+    EXPECT_EQ(a.expanded, c.expanded);
+  }
+}
