@@ -110,6 +110,15 @@ Field::Field(Piles piles, const Limits& limits) : piles_(std::move(piles)), limi
     }
     step_start_[a + 1] = std::uint32_t(step_targets_.size());
   }
+
+  // The same edges grouped by target (a counting sort keeps sources in index order).
+  source_start_.assign(piles_.size() + 1, 0);
+  for (PileIndex b : step_targets_) ++source_start_[b + 1];
+  for (std::size_t i = 1; i < source_start_.size(); ++i) source_start_[i] += source_start_[i - 1];
+  step_sources_.resize(step_targets_.size());
+  std::vector<std::uint32_t> fill(source_start_.begin(), source_start_.end() - 1);
+  for (std::size_t a = 0; a < piles_.size(); ++a)
+    for (PileIndex b : steps_from(PileIndex(a))) step_sources_[fill[b]++] = PileIndex(a);
 }
 
 }  // namespace liondance::planner

@@ -43,6 +43,11 @@ class Field {
   std::span<const PileIndex> steps_from(PileIndex from) const {
     return {step_targets_.data() + step_start_[from], step_targets_.data() + step_start_[from + 1]};
   }
+  // Piles from which one step reaches `to` (the step graph reversed; steps are not symmetric
+  // because climbing and dropping have different limits).
+  std::span<const PileIndex> steps_to(PileIndex to) const {
+    return {step_sources_.data() + source_start_[to], step_sources_.data() + source_start_[to + 1]};
+  }
 
  private:
   Piles piles_;
@@ -50,6 +55,8 @@ class Field {
   SpatialGrid grid_;
   std::vector<std::uint32_t> step_start_;
   std::vector<PileIndex> step_targets_;
+  std::vector<std::uint32_t> source_start_;
+  std::vector<PileIndex> step_sources_;
 };
 
 // True when moving a foot from plate a to plate b keeps within the L3 limits.

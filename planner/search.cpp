@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <queue>
+#include <functional>
 
 #include "planner/legality.h"
 
@@ -147,25 +147,57 @@ struct Planner::Impl {
     }
   }
 
-  double leg_heuristic(PileIndex from, PileIndex to) const {
-    if (from == to) return 0.0;
-    double d = length(ground[to] - ground[from]);
-    // At least ceil(d / max_step) footsteps, and never fewer than one.
-    double steps = std::max(1.0, std::ceil(d / field.limits().max_step - 1e-9));
-    return costs.step * steps + costs.distance * d +
+  // Per leg, the cheapest cost of walking that leg alone from each pile to its goal pile over
+  // the step graph (Dijkstra on the reversed graph). Their sum ignores how the legs constrain
+  // each other, so it never overestimates: an admissible, consistent heuristic.
+  std::array<std::vector<double>, kLegCount> to_goal;
+  std::optional<Configuration> tables_for;
+
+  double edge_cost(PileIndex from, PileIndex to) const {
+    return costs.step + costs.distance * length(ground[to] - ground[from]) +
            costs.climb * std::abs(height[to] - height[from]);
   }
 
-  double heuristic(const Configuration& q, const Configuration& goal) const {
+  void prepare(const Configuration& goal) {
+    if (tables_for == goal) return;
+    using Item = std::pair<double, PileIndex>;
+    std::vector<Item> heap;
+    for (int leg = 0; leg < kLegCount; ++leg) {
+      std::vector<double>& dist = to_goal[leg];
+      dist.assign(field.size(), std::numeric_limits<double>::infinity());
+      dist[goal[leg]] = 0.0;
+      heap.assign(1, {0.0, goal[leg]});
+      while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
+        auto [d, b] = heap.back();
+        heap.pop_back();
+        if (d > dist[b]) continue;
+        for (PileIndex a : field.steps_to(b)) {
+          double nd = d + edge_cost(a, b);
+          if (nd < dist[a]) {
+            dist[a] = nd;
+            heap.push_back({nd, a});
+            std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+          }
+        }
+      }
+    }
+    tables_for = goal;
+  }
+
+  double heuristic(const Configuration& q) const {
+    return to_goal[0][q[0]] + to_goal[1][q[1]] + to_goal[2][q[2]] + to_goal[3][q[3]];
+  }
+
+  // The paper's "distance to the goal": straight lines, leg by leg (BFP's ordering).
+  double straight_distance(const Configuration& q, const Configuration& goal) const {
     double sum = 0.0;
-    for (int k = 0; k < kLegCount; ++k) sum += leg_heuristic(q[k], goal[k]);
+    for (int k = 0; k < kLegCount; ++k) sum += length(ground[goal[k]] - ground[q[k]]);
     return sum;
   }
 
   double move_cost(PileIndex from, PileIndex to, const Configuration& next) const {
-    return costs.step + costs.distance * length(ground[to] - ground[from]) +
-           costs.climb * std::abs(height[to] - height[from]) +
-           costs.posture * posture_cost(field.piles(), field.limits(), next);
+    return edge_cost(from, to) + costs.posture * posture_cost(field.piles(), field.limits(), next);
   }
 
   std::uint32_t add_node(std::uint64_t key, std::uint32_t from, double cost, double estimate) {
@@ -212,13 +244,15 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
   const std::uint64_t goal_key = goal.key();
 
   reset();
-  std::uint32_t root = add_node(start.key(), kNone, 0.0, heuristic(start, goal));
+  std::uint32_t root = add_node(start.key(), kNone, 0.0, heuristic(start));
   bool inserted = false;
   table.find_or_insert(start.key(), root, inserted, keys);
   auto priority = [&](std::uint32_t n) {
     // BFP orders by the paper's goodness: distance to the goal plus posture, ignoring the past.
     if (greedy) {
-      return h[n] + costs.posture * posture_cost(piles, limits, Configuration::from_key(keys[n]));
+      Configuration q = Configuration::from_key(keys[n]);
+      return costs.distance * straight_distance(q, goal) +
+             costs.posture * posture_cost(piles, limits, q);
     }
     return g[n] + weight * h[n];
   };
@@ -261,14 +295,14 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
       for (PileIndex to : field.steps_from(q[leg])) {
         Configuration next = q;
         next[leg] = to;
-        if (!is_legal(piles, limits, next)) continue;
+        if (std::isinf(to_goal[leg][to]) || !is_legal(piles, limits, next)) continue;
         const std::uint64_t key = next.key();
         const double cost = gn + move_cost(q[leg], to, next);
         std::uint32_t* slot =
             table.find_or_insert(key, std::uint32_t(keys.size()), inserted, keys);
         std::uint32_t m;
         if (inserted) {
-          m = add_node(key, n, cost, heuristic(next, goal));
+          m = add_node(key, n, cost, heuristic(next));
           ++plan.generated;
         } else {
           m = *slot;
@@ -304,6 +338,8 @@ std::string Planner::Impl::unreachable_leg(const Configuration& start,
   std::vector<char> seen(n);
   std::vector<PileIndex> stack;
   for (int leg = 0; leg < kLegCount; ++leg) {
+    if (std::isfinite(to_goal[leg][start[leg]])) continue;
+    // Only to name the nearest pile the leg can reach: walk forward from its start.
     std::fill(seen.begin(), seen.end(), 0);
     stack.assign(1, start[leg]);
     seen[start[leg]] = 1;
@@ -378,7 +414,8 @@ double Planner::step_cost(const Configuration& from, const Configuration& to) co
 }
 
 double Planner::heuristic(const Configuration& q, const Configuration& goal) const {
-  return impl_->heuristic(q, goal);
+  impl_->prepare(goal);
+  return impl_->heuristic(q);
 }
 
 Plan Planner::plan(const Configuration& start, const Configuration& goal,
@@ -408,6 +445,7 @@ Plan Planner::plan(const Configuration& start, const Configuration& goal,
       return finish(refused);
     }
   }
+  impl_->prepare(goal);
   if (std::string why = impl_->unreachable_leg(start, goal); !why.empty()) {
     refused.reason = why;
     return finish(refused);

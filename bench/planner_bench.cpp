@@ -1,0 +1,64 @@
+// Median time per plan and nodes expanded, for each algorithm, on random fields of 60 (the
+// paper's size), 500, 2,000 and 10,000 piles crossed from one end to the other.
+//
+//   build/bin/planner_bench --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "planner/layout.h"
+#include "planner/search.h"
+
+namespace lp = liondance::planner;
+
+namespace {
+
+struct Case {
+  lp::Layout layout;
+  std::unique_ptr<lp::Planner> planner;
+};
+
+// Fields are generated once per size and shared by the algorithms, so they plan the same task.
+Case& field(int piles) {
+  static std::map<int, Case> cases;
+  auto it = cases.find(piles);
+  if (it == cases.end()) {
+    Case c;
+    c.layout = lp::generate_layout({lp::LayoutKind::kRandom, piles, 1});
+    c.planner = std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{});
+    it = cases.emplace(piles, std::move(c)).first;
+  }
+  return it->second;
+}
+
+void plan(benchmark::State& state, lp::Algorithm algorithm) {
+  Case& c = field(int(state.range(0)));
+  lp::SearchOptions options{algorithm};
+  lp::Plan result;
+  for (auto _ : state) {
+    result = c.planner->plan(c.layout.start, c.layout.goal, options);
+    benchmark::DoNotOptimize(result.cost);
+  }
+  if (result.status != lp::PlanStatus::kFound) {
+    state.SkipWithError(result.reason.c_str());
+    return;
+  }
+  state.counters["expanded"] = double(result.expanded);
+  state.counters["steps"] = double(result.configurations.size() - 1);
+  state.counters["cost"] = result.cost;
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (int n : {60, 500, 2000, 10000}) b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(plan, bfp, lp::Algorithm::kBestFirst)->Apply(sizes);
+BENCHMARK_CAPTURE(plan, weighted, lp::Algorithm::kWeightedAStar)->Apply(sizes);
+BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)->Apply(sizes);
+
+BENCHMARK_MAIN();
