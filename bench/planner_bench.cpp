@@ -51,7 +51,8 @@ void plan(benchmark::State& state, lp::Algorithm algorithm) {
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
-  for (int n : {60, 500, 2000, 10000}) b->Arg(n);
+  for (int n : {60, 500, 2000, 10000})
+    b->Arg(n);
   b->Unit(benchmark::kMicrosecond);
 }
 

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : cli::kExitBadInput;
   }
   try {
-    for (const CLI::App* sub : app.get_subcommands()) return runners.at(sub)();
+    for (const CLI::App* sub : app.get_subcommands())
+      return runners.at(sub)();
   } catch (const std::exception& e) {
     std::cerr << "liondance: " << e.what() << "\n";
     return cli::kExitFailure;

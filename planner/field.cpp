@@ -33,10 +33,12 @@ SpatialGrid::SpatialGrid(const Piles& piles, double cell_size) : cell_(cell_size
     cell_of[i] = std::uint32_t(cy * nx_ + cx);
     ++cell_start_[cell_of[i] + 1];
   }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  for (std::size_t c = 1; c < cell_start_.size(); ++c)
+    cell_start_[c] += cell_start_[c - 1];
   cell_piles_.resize(piles.size());
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < piles.size(); ++i) cell_piles_[fill[cell_of[i]]++] = PileIndex(i);
+  for (std::size_t i = 0; i < piles.size(); ++i)
+    cell_piles_[fill[cell_of[i]]++] = PileIndex(i);
 }
 
 std::vector<PileIndex> SpatialGrid::within(const Piles& piles, Vec2 centre, double radius) const {
@@ -81,7 +83,8 @@ Field::Field(Piles piles, const Limits& limits) : piles_(std::move(piles)), limi
   if (piles_.size() > kMaxPiles)
     throw std::invalid_argument("a field holds at most " + std::to_string(kMaxPiles) + " piles");
   double max_radius = 0.0;
-  for (const Pile& p : piles_) max_radius = std::max(max_radius, p.radius);
+  for (const Pile& p : piles_)
+    max_radius = std::max(max_radius, p.radius);
   grid_ = SpatialGrid(piles_, std::max(limits_.max_step, 0.05));
 
   const bool check_swing = std::isfinite(limits_.max_swing_lift);
@@ -99,9 +102,8 @@ Field::Field(Piles piles, const Limits& limits) : piles_(std::move(piles)), limi
         bool blocked = false;
         for (PileIndex c : grid_.within(piles_, mid, reach)) {
           if (c == a || c == b) continue;
-          if (piles_[c].height > top &&
-              distance_to_segment(piles_[c].ground(), from.ground(), to.ground()) <
-                  piles_[c].radius)
+          if (piles_[c].height > top && distance_to_segment(piles_[c].ground(), from.ground(),
+                                                            to.ground()) < piles_[c].radius)
             blocked = true;
         }
         if (blocked) continue;
@@ -113,12 +115,15 @@ Field::Field(Piles piles, const Limits& limits) : piles_(std::move(piles)), limi
 
   // The same edges grouped by target (a counting sort keeps sources in index order).
   source_start_.assign(piles_.size() + 1, 0);
-  for (PileIndex b : step_targets_) ++source_start_[b + 1];
-  for (std::size_t i = 1; i < source_start_.size(); ++i) source_start_[i] += source_start_[i - 1];
+  for (PileIndex b : step_targets_)
+    ++source_start_[b + 1];
+  for (std::size_t i = 1; i < source_start_.size(); ++i)
+    source_start_[i] += source_start_[i - 1];
   step_sources_.resize(step_targets_.size());
   std::vector<std::uint32_t> fill(source_start_.begin(), source_start_.end() - 1);
   for (std::size_t a = 0; a < piles_.size(); ++a)
-    for (PileIndex b : steps_from(PileIndex(a))) step_sources_[fill[b]++] = PileIndex(a);
+    for (PileIndex b : steps_from(PileIndex(a)))
+      step_sources_[fill[b]++] = PileIndex(a);
 }
 
 }  // namespace liondance::planner

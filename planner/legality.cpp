@@ -8,24 +8,36 @@ namespace liondance::planner {
 
 const char* condition_id(Condition c) {
   switch (c) {
-    case Condition::kDistinct: return "L1";
-    case Condition::kTailBehind: return "L2";
-    case Condition::kStep: return "L3";
-    case Condition::kFeet: return "L4";
-    case Condition::kSeparation: return "L5";
-    case Condition::kUncrossed: return "L6";
+    case Condition::kDistinct:
+      return "L1";
+    case Condition::kTailBehind:
+      return "L2";
+    case Condition::kStep:
+      return "L3";
+    case Condition::kFeet:
+      return "L4";
+    case Condition::kSeparation:
+      return "L5";
+    case Condition::kUncrossed:
+      return "L6";
   }
   return "L?";
 }
 
 const char* condition_name(Condition c) {
   switch (c) {
-    case Condition::kDistinct: return "distinct piles";
-    case Condition::kTailBehind: return "tail behind head";
-    case Condition::kStep: return "one step within reach";
-    case Condition::kFeet: return "dancer's feet";
-    case Condition::kSeparation: return "dancers' separation";
-    case Condition::kUncrossed: return "legs not crossed";
+    case Condition::kDistinct:
+      return "distinct piles";
+    case Condition::kTailBehind:
+      return "tail behind head";
+    case Condition::kStep:
+      return "one step within reach";
+    case Condition::kFeet:
+      return "dancer's feet";
+    case Condition::kSeparation:
+      return "dancers' separation";
+    case Condition::kUncrossed:
+      return "legs not crossed";
   }
   return "unknown";
 }
@@ -38,7 +50,9 @@ std::string fmt(const char* format, double a, double b = 0.0) {
   return buf;
 }
 
-const char* dancer_name(int dancer) { return dancer == 0 ? "head dancer" : "tail dancer"; }
+const char* dancer_name(int dancer) {
+  return dancer == 0 ? "head dancer" : "tail dancer";
+}
 
 // Ground positions and heights of q's four plates, and the derived frame H, T, d.
 struct Stance {
@@ -89,29 +103,27 @@ std::vector<Violation> check_configuration(const Piles& piles, const Limits& lim
     Vec2 v = s.p[l] - s.p[r];
     double spread2 = dot(v, v), spread = std::sqrt(spread2);
     if (spread2 < limits.min_spread * limits.min_spread)
-      out.push_back({Condition::kFeet, std::string(dancer_name(dancer)) +
-                                           fmt("'s feet %.3f m apart (min_spread %.3g)", spread,
-                                               limits.min_spread)});
-    if (spread2 > limits.max_spread * limits.max_spread)
-      out.push_back({Condition::kFeet, std::string(dancer_name(dancer)) +
-                                           fmt("'s feet %.3f m apart (max_spread %.3g)", spread,
-                                               limits.max_spread)});
-    double gap = std::abs(s.z[l] - s.z[r]);
-    if (gap > limits.max_height_gap)
       out.push_back({Condition::kFeet,
                      std::string(dancer_name(dancer)) +
-                         fmt("'s feet differ by %.3f m in height (max_height_gap %.3g)", gap,
-                             limits.max_height_gap)});
+                         fmt("'s feet %.3f m apart (min_spread %.3g)", spread, limits.min_spread)});
+    if (spread2 > limits.max_spread * limits.max_spread)
+      out.push_back({Condition::kFeet,
+                     std::string(dancer_name(dancer)) +
+                         fmt("'s feet %.3f m apart (max_spread %.3g)", spread, limits.max_spread)});
+    double gap = std::abs(s.z[l] - s.z[r]);
+    if (gap > limits.max_height_gap)
+      out.push_back(
+          {Condition::kFeet, std::string(dancer_name(dancer)) +
+                                 fmt("'s feet differ by %.3f m in height (max_height_gap %.3g)",
+                                     gap, limits.max_height_gap)});
   }
 
   if (!(s.separation2 >= limits.min_separation * limits.min_separation))
-    out.push_back({Condition::kSeparation,
-                   fmt("dancers %.3f m apart (min_separation %.3g)", s.separation,
-                       limits.min_separation)});
+    out.push_back({Condition::kSeparation, fmt("dancers %.3f m apart (min_separation %.3g)",
+                                               s.separation, limits.min_separation)});
   if (s.separation2 > limits.max_separation * limits.max_separation)
-    out.push_back({Condition::kSeparation,
-                   fmt("dancers %.3f m apart (max_separation %.3g)", s.separation,
-                       limits.max_separation)});
+    out.push_back({Condition::kSeparation, fmt("dancers %.3f m apart (max_separation %.3g)",
+                                               s.separation, limits.max_separation)});
 
   for (int dancer = 0; dancer < 2; ++dancer) {
     int l = 2 * dancer, r = l + 1;
@@ -145,16 +157,17 @@ std::vector<Violation> check_transition(const Piles& piles, const Limits& limits
     double dz = b.height - a.height;
     std::string who = std::string(leg_name(leg)) + " leg ";
     if (reach > limits.max_step)
-      out.push_back({Condition::kStep, who + fmt("steps %.3f m (max_step %.3g)", reach,
-                                                 limits.max_step)});
+      out.push_back(
+          {Condition::kStep, who + fmt("steps %.3f m (max_step %.3g)", reach, limits.max_step)});
     if (dz > limits.max_step_up)
-      out.push_back({Condition::kStep, who + fmt("climbs %.3f m (max_step_up %.3g)", dz,
-                                                 limits.max_step_up)});
+      out.push_back({Condition::kStep,
+                     who + fmt("climbs %.3f m (max_step_up %.3g)", dz, limits.max_step_up)});
     if (-dz > limits.max_step_down)
-      out.push_back({Condition::kStep, who + fmt("drops %.3f m (max_step_down %.3g)", -dz,
-                                                 limits.max_step_down)});
+      out.push_back({Condition::kStep,
+                     who + fmt("drops %.3f m (max_step_down %.3g)", -dz, limits.max_step_down)});
   }
-  for (Violation& v : check_configuration(piles, limits, to)) out.push_back(std::move(v));
+  for (Violation& v : check_configuration(piles, limits, to))
+    out.push_back(std::move(v));
   std::stable_sort(out.begin(), out.end(), [](const Violation& a, const Violation& b) {
     return int(a.condition) < int(b.condition);
   });

@@ -12,12 +12,12 @@
 namespace liondance::planner {
 
 enum class Condition {
-  kDistinct,     // L1 four different piles
-  kTailBehind,   // L2 tail dancer's feet behind the head dancer's
-  kStep,         // L3 one leg moves, within reach, climb and drop (transitions only)
-  kFeet,         // L4 spread and height gap of each dancer's feet
-  kSeparation,   // L5 distance between the dancers
-  kUncrossed,    // L6 each dancer's left foot left of its right foot
+  kDistinct,    // L1 four different piles
+  kTailBehind,  // L2 tail dancer's feet behind the head dancer's
+  kStep,        // L3 one leg moves, within reach, climb and drop (transitions only)
+  kFeet,        // L4 spread and height gap of each dancer's feet
+  kSeparation,  // L5 distance between the dancers
+  kUncrossed,   // L6 each dancer's left foot left of its right foot
 };
 
 const char* condition_id(Condition c);    // "L1" ... "L6"

@@ -12,9 +12,12 @@ namespace liondance::planner {
 
 const char* algorithm_name(Algorithm a) {
   switch (a) {
-    case Algorithm::kBestFirst: return "bfp";
-    case Algorithm::kAStar: return "astar";
-    case Algorithm::kWeightedAStar: return "weighted";
+    case Algorithm::kBestFirst:
+      return "bfp";
+    case Algorithm::kAStar:
+      return "astar";
+    case Algorithm::kWeightedAStar:
+      return "weighted";
   }
   return "unknown";
 }
@@ -27,9 +30,12 @@ std::optional<Algorithm> algorithm_from_name(const std::string& name) {
 
 const char* status_name(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kFound: return "found";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kGaveUp: return "gave_up";
+    case PlanStatus::kFound:
+      return "found";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kGaveUp:
+      return "gave_up";
   }
   return "unknown";
 }
@@ -76,7 +82,8 @@ class NodeTable {
   }
 
   void clear() {
-    for (std::uint32_t i : used_) slots_[i] = kNone;
+    for (std::uint32_t i : used_)
+      slots_[i] = kNone;
     used_.clear();
   }
 
@@ -90,13 +97,15 @@ class NodeTable {
 
   void grow(const std::vector<std::uint64_t>& keys) {
     std::vector<std::uint32_t> old;
-    for (std::uint32_t i : used_) old.push_back(slots_[i]);
+    for (std::uint32_t i : used_)
+      old.push_back(slots_[i]);
     slots_.assign(std::max<std::size_t>(1024, slots_.size() * 2), kNone);
     used_.clear();
     std::size_t mask = slots_.size() - 1;
     for (std::uint32_t v : old) {
       std::size_t i = hash(keys[v]) & mask;
-      while (slots_[i] != kNone) i = (i + 1) & mask;
+      while (slots_[i] != kNone)
+        i = (i + 1) & mask;
       slots_[i] = v;
       used_.push_back(std::uint32_t(i));
     }
@@ -192,7 +201,8 @@ struct Planner::Impl {
   // The paper's "distance to the goal": straight lines, leg by leg (BFP's ordering).
   double straight_distance(const Configuration& q, const Configuration& goal) const {
     double sum = 0.0;
-    for (int k = 0; k < kLegCount; ++k) sum += length(ground[goal[k]] - ground[q[k]]);
+    for (int k = 0; k < kLegCount; ++k)
+      sum += length(ground[goal[k]] - ground[q[k]]);
     return sum;
   }
 
@@ -298,8 +308,7 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
         if (std::isinf(to_goal[leg][to]) || !is_legal(piles, limits, next)) continue;
         const std::uint64_t key = next.key();
         const double cost = gn + move_cost(q[leg], to, next);
-        std::uint32_t* slot =
-            table.find_or_insert(key, std::uint32_t(keys.size()), inserted, keys);
+        std::uint32_t* slot = table.find_or_insert(key, std::uint32_t(keys.size()), inserted, keys);
         std::uint32_t m;
         if (inserted) {
           m = add_node(key, n, cost, heuristic(next));
@@ -404,8 +413,12 @@ Planner::~Planner() = default;
 Planner::Planner(Planner&&) noexcept = default;
 Planner& Planner::operator=(Planner&&) noexcept = default;
 
-const Field& Planner::field() const { return impl_->field; }
-const CostWeights& Planner::costs() const { return impl_->costs; }
+const Field& Planner::field() const {
+  return impl_->field;
+}
+const CostWeights& Planner::costs() const {
+  return impl_->costs;
+}
 
 double Planner::step_cost(const Configuration& from, const Configuration& to) const {
   for (int k = 0; k < kLegCount; ++k)

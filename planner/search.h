@@ -14,18 +14,19 @@
 namespace liondance::planner {
 
 enum class Algorithm {
-  kBestFirst,      // the paper's BFP: greedy on goal distance + posture, stops when the goal is generated
+  kBestFirst,      // the paper's BFP: greedy on goal distance + posture, stops when the goal is
+                   // generated
   kAStar,          // optimal for the documented cost (consistent heuristic)
   kWeightedAStar,  // f = g + w h: cost within a factor w of the optimum
 };
 
-const char* algorithm_name(Algorithm a);                      // "bfp", "astar", "weighted"
+const char* algorithm_name(Algorithm a);  // "bfp", "astar", "weighted"
 std::optional<Algorithm> algorithm_from_name(const std::string& name);
 
 struct SearchOptions {
   Algorithm algorithm = Algorithm::kWeightedAStar;
-  double weight = 1.5;                    // kWeightedAStar only; >= 1
-  std::size_t max_expansions = 5'000'000; // gives up (kGaveUp) beyond this
+  double weight = 1.5;                     // kWeightedAStar only; >= 1
+  std::size_t max_expansions = 5'000'000;  // gives up (kGaveUp) beyond this
 };
 
 enum class PlanStatus { kFound, kNoPath, kGaveUp };
@@ -47,8 +48,8 @@ struct Plan {
   std::size_t expanded = 0;
   std::size_t generated = 0;
   double seconds = 0.0;
-  std::string reason;                   // why no path, in words (empty when found)
-  std::optional<Configuration> closest; // no path: the reached configuration nearest the goal
+  std::string reason;                    // why no path, in words (empty when found)
+  std::optional<Configuration> closest;  // no path: the reached configuration nearest the goal
 
   std::vector<Footstep> footsteps() const;  // one per transition
 };

@@ -2,9 +2,9 @@
 
 #include <embree3/rtcore.h>
 
+#include <OpenColorIO/OpenColorIO.h>
 #include <OpenEXR/OpenEXRConfig.h>
 #include <OpenImageIO/imageio.h>
-#include <OpenColorIO/OpenColorIO.h>
 #include <oneapi/tbb/version.h>
 
 #include <stdexcept>
@@ -15,7 +15,8 @@ namespace {
 
 std::string dotted(long packed, int digits_per_part) {
   long base = 1;
-  for (int i = 0; i < digits_per_part; ++i) base *= 10;
+  for (int i = 0; i < digits_per_part; ++i)
+    base *= 10;
   return std::to_string(packed / (base * base)) + "." + std::to_string(packed / base % base) + "." +
          std::to_string(packed % base);
 }

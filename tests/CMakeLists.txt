@@ -19,3 +19,5 @@ add_subdirectory(shot)
 add_subdirectory(cli)
 add_subdirectory(render)
 add_subdirectory(anim)
+
+add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)

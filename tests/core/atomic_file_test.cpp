@@ -34,7 +34,8 @@ TEST(AtomicFile, WritesAndReplacesWithoutLeavingTemporaries) {
   liondance::write_file_atomically(target, "second");
   EXPECT_EQ(slurp(target), "second");
   int entries = 0;
-  for ([[maybe_unused]] auto& e : fs::directory_iterator(dir)) ++entries;
+  for ([[maybe_unused]] auto& e : fs::directory_iterator(dir))
+    ++entries;
   EXPECT_EQ(entries, 1);
   struct stat st {};
   ASSERT_EQ(::stat(target.c_str(), &st), 0);

@@ -13,14 +13,18 @@ namespace {
 // A lion facing +x: head feet at x = 1.0, tail feet at x = 0.0, left feet at y = +0.25.
 // Spreads 0.5 m, separation 1.0 m, all plates at 1.5 m.
 struct Stance {
-  lp::Piles piles{{1.0, 0.25, 1.5, 0.1}, {1.0, -0.25, 1.5, 0.1}, {0.0, 0.25, 1.5, 0.1},
-                  {0.0, -0.25, 1.5, 0.1}, {5.0, 5.0, 1.5, 0.1}};
+  lp::Piles piles{{1.0, 0.25, 1.5, 0.1},
+                  {1.0, -0.25, 1.5, 0.1},
+                  {0.0, 0.25, 1.5, 0.1},
+                  {0.0, -0.25, 1.5, 0.1},
+                  {5.0, 5.0, 1.5, 0.1}};
   lp::Configuration q{{0, 1, 2, 3}};
   lp::Limits limits;
 
   std::vector<lp::Condition> failures() const {
     std::vector<lp::Condition> out;
-    for (const auto& v : lp::check_configuration(piles, limits, q)) out.push_back(v.condition);
+    for (const auto& v : lp::check_configuration(piles, limits, q))
+      out.push_back(v.condition);
     return out;
   }
   bool legal() const {
@@ -111,8 +115,11 @@ TEST(Legality, L6LegsNotCrossed) {
 
 TEST(Legality, L3TransitionLimits) {
   lp::Limits limits;
-  lp::Piles piles{{1.0, 0.25, 1.5, 0.1}, {1.0, -0.25, 1.5, 0.1}, {0.0, 0.25, 1.5, 0.1},
-                  {0.0, -0.25, 1.5, 0.1}, {1.0, 0.25, 1.5, 0.1}};
+  lp::Piles piles{{1.0, 0.25, 1.5, 0.1},
+                  {1.0, -0.25, 1.5, 0.1},
+                  {0.0, 0.25, 1.5, 0.1},
+                  {0.0, -0.25, 1.5, 0.1},
+                  {1.0, 0.25, 1.5, 0.1}};
   const lp::Configuration from{{0, 1, 2, 3}}, to{{4, 1, 2, 3}};
   auto step_fails = [&] {
     for (const auto& v : lp::check_transition(piles, limits, from, to))
@@ -168,8 +175,10 @@ TEST(Legality, PostureCostIsZeroForAnEasyStanceAndGrowsWithSpread) {
   lp::Limits& l = s.limits;
   double easy_spread = l.min_spread + (l.max_spread - l.min_spread) / 3;
   double easy_sep = (l.min_separation + l.max_separation) / 2;
-  for (int i : {0, 2}) s.piles[i].y = easy_spread / 2;
-  for (int i : {1, 3}) s.piles[i].y = -easy_spread / 2;
+  for (int i : {0, 2})
+    s.piles[i].y = easy_spread / 2;
+  for (int i : {1, 3})
+    s.piles[i].y = -easy_spread / 2;
   s.piles[0].x = s.piles[1].x = easy_sep;
   EXPECT_NEAR(lp::posture_cost(s.piles, l, s.q), 0.0, 1e-12);
   double previous = 0.0;

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <queue>
-#include <cstdio>
 #include <random>
 
 #include "planner/legality.h"
@@ -72,8 +72,8 @@ double posture(const std::vector<P>& p, const lp::Limits& l, const std::array<in
   return cost + dev(std::hypot(hx - tx, hy - ty), l.min_separation, easy_sep, l.max_separation);
 }
 
-double step_cost(const std::vector<P>& p, const lp::Limits& l, const lp::CostWeights& w,
-                 int from, int to, const std::array<int, 4>& next) {
+double step_cost(const std::vector<P>& p, const lp::Limits& l, const lp::CostWeights& w, int from,
+                 int to, const std::array<int, 4>& next) {
   return w.step + w.distance * std::hypot(p[to].x - p[from].x, p[to].y - p[from].y) +
          w.climb * std::abs(p[to].z - p[from].z) + w.posture * posture(p, l, next);
 }
@@ -140,7 +140,9 @@ double check_plan(const std::vector<P>& p, const lp::Limits& l, const lp::CostWe
   return cost;
 }
 
-double uniform(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& rng) {
+  return double(rng() >> 11) * 0x1.0p-53;
+}
 
 struct Instance {
   lp::Piles piles;
@@ -154,7 +156,8 @@ Instance random_instance(std::mt19937_64& rng, int n, const lp::Limits& l) {
   while (int(in.piles.size()) < n) {
     double x = 2.6 * uniform(rng), y = 1.3 * uniform(rng), z = 1.0 + 0.8 * uniform(rng);
     bool clear = true;
-    for (const auto& q : in.piles) clear = clear && std::hypot(q.x - x, q.y - y) >= 0.4;
+    for (const auto& q : in.piles)
+      clear = clear && std::hypot(q.x - x, q.y - y) >= 0.4;
     if (!clear) continue;
     in.piles.push_back({x, y, z, 0.15});
     in.p.push_back({x, y, z});
@@ -257,10 +260,13 @@ namespace {
 lp::Piles lane(int columns) {
   lp::Piles piles;
   for (int c = 0; c < columns; ++c)
-    for (double y : {0.45, 0.0, -0.45}) piles.push_back({0.6 * c, y, 1.5, 0.19});
+    for (double y : {0.45, 0.0, -0.45})
+      piles.push_back({0.6 * c, y, 1.5, 0.19});
   return piles;
 }
-lp::PileIndex at(int column, int row) { return lp::PileIndex(3 * column + row); }
+lp::PileIndex at(int column, int row) {
+  return lp::PileIndex(3 * column + row);
+}
 
 }  // namespace
 
@@ -319,7 +325,8 @@ TEST(Search, UnreachableGoalPileEndsAtOnceNamingTheLeg) {
   lp::Piles piles = lane(6);
   // A second lane 3 m further on: nothing joins the two.
   for (int c = 0; c < 3; ++c)
-    for (double y : {0.45, 0.0, -0.45}) piles.push_back({6.0 + 0.6 * c, y, 1.5, 0.19});
+    for (double y : {0.45, 0.0, -0.45})
+      piles.push_back({6.0 + 0.6 * c, y, 1.5, 0.19});
   lp::Planner planner(piles, {});
   lp::Plan p = planner.plan({{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}},
                             {{at(8, 0), at(8, 2), at(6, 0), at(6, 2)}});
@@ -333,10 +340,13 @@ TEST(Search, ExhaustedSearchNamesTheClosestConfigurationAndWhatBlocksIt) {
   // a dancer's two feet on one line are always crossed (L6), so the lion cannot pass.
   lp::Piles piles;
   for (int c = 0; c < 3; ++c)
-    for (double y : {0.3, -0.3}) piles.push_back({0.6 * c, y, 1.5, 0.19});
-  for (int c = 3; c < 7; ++c) piles.push_back({0.6 * c, 0.0, 1.5, 0.19});
+    for (double y : {0.3, -0.3})
+      piles.push_back({0.6 * c, y, 1.5, 0.19});
+  for (int c = 3; c < 7; ++c)
+    piles.push_back({0.6 * c, 0.0, 1.5, 0.19});
   for (int c = 7; c < 10; ++c)
-    for (double y : {0.3, -0.3}) piles.push_back({0.6 * c, y, 1.5, 0.19});
+    for (double y : {0.3, -0.3})
+      piles.push_back({0.6 * c, y, 1.5, 0.19});
   const lp::Configuration start{{4, 5, 0, 1}};
   const lp::PileIndex g0 = lp::PileIndex(piles.size() - 6);
   const lp::Configuration goal{{g0 + 4, g0 + 5, g0 + 0, g0 + 1}};

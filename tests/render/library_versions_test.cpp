@@ -7,7 +7,8 @@
 
 TEST(LibraryVersions, EveryRenderingLibraryReportsAVersion) {
   std::map<std::string, std::string> versions;
-  for (const auto& [name, version] : liondance::render::library_versions()) versions[name] = version;
+  for (const auto& [name, version] : liondance::render::library_versions())
+    versions[name] = version;
   const std::regex dotted(R"(\d+\.\d+(\.\d+)*)");
   for (const char* name : {"Embree", "OpenEXR", "OpenImageIO", "OpenColorIO", "oneTBB"}) {
     ASSERT_TRUE(versions.count(name)) << name;
