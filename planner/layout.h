@@ -18,6 +18,17 @@ enum class LayoutKind { kCompetition, kGrid, kQuincunx, kRandom };
 const char* layout_name(LayoutKind k);  // "competition", "grid", "quincunx", "random"
 std::optional<LayoutKind> layout_from_name(const std::string& name);
 
+// What a kind generates (planner/layout.cpp documents the geometry): its default and allowed
+// counts and the range of its plate heights (poles raised by --tall excepted).
+struct LayoutSpec {
+  int default_count;
+  int min_count;
+  int max_count;
+  double min_height;
+  double max_height;
+};
+LayoutSpec layout_spec(LayoutKind k);
+
 struct LayoutOptions {
   LayoutKind kind = LayoutKind::kCompetition;
   int count = 0;           // number of piles; 0 takes the layout's default (competition: 21)
@@ -34,6 +45,7 @@ struct Layout {
 
 // Throws std::invalid_argument for impossible options (e.g. a count too small for the
 // layout) and std::runtime_error if no solvable layout was found for this seed.
+// The same options and limits give bitwise the same layout on every machine.
 Layout generate_layout(const LayoutOptions& options, const Limits& limits = {});
 
 }  // namespace liondance::planner

@@ -42,7 +42,7 @@ struct Shot {
   PlannerInput planner;
 };
 
-Shot load_shot(const std::filesystem::path& path);               // throws ShotError
+Shot load_shot(const std::filesystem::path& path);                  // throws ShotError
 Shot parse_shot(const std::string& text, const std::string& file);  // file: for messages
 
 // A shot file holding just the planner's input, as `liondance piles` writes it.

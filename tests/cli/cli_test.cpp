@@ -1,1 +1,413 @@
+// Runs the real `liondance` binary in temporary directories and checks exit codes and output.
+
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "cli_test_XXXXXX").string();
+    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
+    path_ = pattern;
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+struct Result {
+  int code = -1;  // exit status; -1 when killed by a signal or not started
+  std::string out;
+  std::string err;
+};
+
+// fork + exec (no shell, so no quoting), stdout and stderr into files beside the work dir.
+Result run(const fs::path& cwd, const std::vector<std::string>& args) {
+  const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
+  std::vector<std::string> argv_storage{LIONDANCE_BINARY};
+  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_storage)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  pid_t pid = fork();
+  if (pid == 0) {
+    int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
+    dup2(out, STDOUT_FILENO);
+    dup2(err, STDERR_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Result r;
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid) return r;
+  if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
+  r.out = read_file(out_path);
+  r.err = read_file(err_path);
+  fs::remove(out_path);
+  fs::remove(err_path);
+  return r;
+}
+
+std::string describe(const Result& r) {
+  return "exit " + std::to_string(r.code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
+}
+
+struct P {
+  double x, y, height;
+};
+
+// One pile a line: pile k is on line k + 3, "start" on line n + 5, "goal" on line n + 6.
+std::string shot_text(const std::vector<P>& piles, const std::string& start,
+                      const std::string& goal) {
+  std::string s = "{\n  \"piles\": [\n";
+  for (std::size_t i = 0; i < piles.size(); ++i) {
+    std::ostringstream line;
+    line << "    {\"x\": " << piles[i].x << ", \"y\": " << piles[i].y
+         << ", \"height\": " << piles[i].height << "}" << (i + 1 < piles.size() ? "," : "") << "\n";
+    s += line.str();
+  }
+  s += "  ],\n  \"lion\": {\n    \"start\": " + start + ",\n    \"goal\": " + goal + "\n  }\n}\n";
+  return s;
+}
+
+// Two rows of 8 piles, 0.5 m apart, 1 m high; pile 2c + r is column c (x = 0.5 c), row r
+// (y = 0.5 r, the left side when facing +x). The lion faces +x, legs in the order
+// head-left, head-right, tail-left, tail-right; the head stands two columns ahead of the tail
+// (separation 1 m), so walking one column at a time keeps every stance legal.
+std::vector<P> grid_piles() {
+  std::vector<P> piles;
+  for (int c = 0; c < 8; ++c)
+    for (int r = 0; r < 2; ++r)
+      piles.push_back({0.5 * c, 0.5 * r, 1.0});
+  return piles;
+}
+const std::array<unsigned, 4> kGridStart{5, 4, 1, 0};     // head on column 2, tail on 0
+const std::array<unsigned, 4> kGridGoal{15, 14, 11, 10};  // head on column 7, tail on 5
+
+std::string config_text(const std::array<unsigned, 4>& q) {
+  return "[" + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
+         ", " + std::to_string(q[3]) + "]";
+}
+
+std::string grid_shot() {
+  return shot_text(grid_piles(), config_text(kGridStart), config_text(kGridGoal));
+}
+
+// The grid, plus a second one 5 m past its end where the goal stands: unreachable.
+std::string unreachable_shot() {
+  std::vector<P> piles = grid_piles();
+  for (int c = 0; c < 2; ++c)
+    for (int r = 0; r < 2; ++r)
+      piles.push_back({8.5 + 1.0 * c, 0.5 * r, 1.0});
+  return shot_text(piles, config_text(kGridStart), "[19, 18, 17, 16]");
+}
+
+std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "missing in test input: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+// --- bad input: exit 2, and stderr names the file, the line and the field ---
+
+TEST(CliPlanBadInput, MissingFile) {
+  TempDir dir;
+  Result r = run(dir.path(), {"plan", "nope.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "nope.json")) << describe(r);
+}
+
+TEST(CliPlanBadInput, MalformedJson) {
+  TempDir dir;
+  // Trailing comma after pile 1 (line 4).
+  std::string text = shot_text({{0, 0, 1}, {1, 0, 1}}, "[0, 1, 0, 1]", "[0, 1, 0, 1]");
+  text = replace_once(text, "\"height\": 1}\n  ],", "\"height\": 1},\n  ],");
+  write_file(dir / "bad.json", text);
+  Result r = run(dir.path(), {"plan", "bad.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "bad.json:4:")) << describe(r);
+
+  // Missing closing brace: the last line with content (line 9).
+  text = shot_text({{0, 0, 1}, {1, 0, 1}}, "[0, 1, 0, 1]", "[0, 1, 0, 1]");
+  write_file(dir / "open.json", text.substr(0, text.rfind('}')));
+  r = run(dir.path(), {"plan", "open.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "open.json:9:")) << describe(r);
+}
+
+TEST(CliPlanBadInput, IndexOutOfRange) {
+  TempDir dir;
+  // 16 piles: "goal" is on line 22.
+  write_file(dir / "shot.json",
+             shot_text(grid_piles(), config_text(kGridStart), "[15, 25, 11, 10]"));
+  Result r = run(dir.path(), {"plan", "shot.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(
+      contains(r.err, "shot.json:22: /lion/goal/1: index out of range: 25, field has 16 piles"))
+      << describe(r);
+}
+
+TEST(CliPlanBadInput, NotFiniteNumbers) {
+  TempDir dir;
+  // Pile 2 is on line 5.
+  write_file(dir / "nan.json", replace_once(grid_shot(), "{\"x\": 0.5, \"y\": 0, \"height\": 1}",
+                                            "{\"x\": 0.5, \"y\": 0, \"height\": NaN}"));
+  Result r = run(dir.path(), {"plan", "nan.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "nan.json:5: /piles/2/height")) << describe(r);
+
+  write_file(dir / "inf.json", replace_once(grid_shot(), "{\"x\": 0.5, \"y\": 0, \"height\": 1}",
+                                            "{\"x\": 1e999, \"y\": 0, \"height\": 1}"));
+  r = run(dir.path(), {"plan", "inf.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "inf.json:5: /piles/2/x")) << describe(r);
+  EXPECT_TRUE(contains(r.err, "finite")) << describe(r);
+}
+
+TEST(CliPlanBadInput, NegativeRadius) {
+  TempDir dir;
+  // Pile 3 is on line 6.
+  write_file(dir / "shot.json", replace_once(grid_shot(), "{\"x\": 0.5, \"y\": 0.5, \"height\": 1}",
+                                             "{\"x\": 0.5, \"y\": 0.5, \"height\": 1, "
+                                             "\"radius\": -0.19}"));
+  Result r = run(dir.path(), {"plan", "shot.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "shot.json:6: /piles/3/radius")) << describe(r);
+}
+
+TEST(CliPlanBadInput, MissingField) {
+  TempDir dir;
+  // Pile 4 (line 7) without its height.
+  write_file(dir / "shot.json", replace_once(grid_shot(), "{\"x\": 1, \"y\": 0, \"height\": 1}",
+                                             "{\"x\": 1, \"y\": 0}"));
+  Result r = run(dir.path(), {"plan", "shot.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "shot.json:7: /piles/4/height")) << describe(r);
+}
+
+TEST(CliPlanBadInput, BadOptions) {
+  TempDir dir;
+  write_file(dir / "shot.json", grid_shot());
+  Result r = run(dir.path(), {"plan", "shot.json", "--algorithm", "nonsense"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "nonsense")) << describe(r);
+
+  r = run(dir.path(), {"plan", "shot.json", "--weight", "0.5"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "--weight")) << describe(r);
+
+  r = run(dir.path(), {"plan", "shot.json", "--max-expansions", "-5"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+
+  r = run(dir.path(), {"plan"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  r = run(dir.path(), {"plan", "shot.json", "--no-such-option"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  r = run(dir.path(), {});
+  EXPECT_EQ(r.code, 2) << describe(r);
+}
+
+// --- planning ---
+
+std::vector<unsigned> as_config(const json& j) {
+  return j.get<std::vector<unsigned>>();
+}
+
+void expect_valid_plan(const json& plan) {
+  ASSERT_EQ(plan.at("status"), "found") << plan.dump(2);
+  const json& configs = plan.at("configurations");
+  ASSERT_GE(configs.size(), 2u);
+  EXPECT_EQ(as_config(configs.front()),
+            std::vector<unsigned>(kGridStart.begin(), kGridStart.end()));
+  EXPECT_EQ(as_config(configs.back()), std::vector<unsigned>(kGridGoal.begin(), kGridGoal.end()));
+  const json& steps = plan.at("footsteps");
+  ASSERT_EQ(steps.size(), configs.size() - 1);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    // Exactly the footstep's leg moves, from its pile to its target.
+    std::vector<unsigned> a = as_config(configs[i]), b = as_config(configs[i + 1]);
+    int leg = steps[i].at("leg").get<int>();
+    ASSERT_GE(leg, 1);
+    ASSERT_LE(leg, 4);
+    EXPECT_EQ(steps[i].at("from").get<unsigned>(), a[leg - 1]) << i;
+    EXPECT_EQ(steps[i].at("to").get<unsigned>(), b[leg - 1]) << i;
+    for (int l = 0; l < 4; ++l)
+      if (l != leg - 1) {
+        EXPECT_EQ(a[l], b[l]) << "step " << i << " moves leg " << l + 1;
+      }
+  }
+  EXPECT_GT(plan.at("cost").get<double>(), 0.0);
+  EXPECT_GT(plan.at("expanded").get<long>(), 0);
+  EXPECT_GE(plan.at("generated").get<long>(), plan.at("expanded").get<long>());
+  EXPECT_GE(plan.at("seconds").get<double>(), 0.0);
+}
+
+TEST(CliPlan, SolvableShotJsonOutputAndFiles) {
+  TempDir dir;
+  write_file(dir / "shot.json", grid_shot());
+  Result r =
+      run(dir.path(), {"plan", "shot.json", "--json", "-o", "plan.json", "--svg", "plan.svg"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  json plan = json::parse(r.out);
+  expect_valid_plan(plan);
+  EXPECT_EQ(plan.at("shot"), "shot.json");
+  EXPECT_EQ(plan.at("algorithm"), "weighted");  // SearchOptions{} default
+
+  ASSERT_TRUE(fs::exists(dir / "plan.json"));
+  EXPECT_EQ(read_file(dir / "plan.json"), r.out);
+  std::string svg = read_file(dir / "plan.svg");
+  EXPECT_TRUE(svg.rfind("<svg", 0) == 0 || svg.rfind("<?xml", 0) == 0) << svg.substr(0, 80);
+}
+
+TEST(CliPlan, EveryAlgorithm) {
+  TempDir dir;
+  write_file(dir / "shot.json", grid_shot());
+  for (const char* algorithm : {"bfp", "astar", "weighted"}) {
+    Result r = run(dir.path(), {"plan", "shot.json", "--json", "--algorithm", algorithm});
+    ASSERT_EQ(r.code, 0) << algorithm << "\n" << describe(r);
+    json plan = json::parse(r.out);
+    expect_valid_plan(plan);
+    EXPECT_EQ(plan.at("algorithm"), algorithm);
+    if (std::string(algorithm) == "bfp") {
+      EXPECT_TRUE(plan.at("bound").is_null());
+    }
+    if (std::string(algorithm) == "astar") {
+      EXPECT_EQ(plan.at("bound").get<double>(), 1.0);
+    }
+  }
+  Result r = run(dir.path(), {"plan", "shot.json", "--json", "--weight", "2.5"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_EQ(json::parse(r.out).at("bound").get<double>(), 2.5);
+}
+
+TEST(CliPlan, HumanSummaryWithoutJson) {
+  TempDir dir;
+  write_file(dir / "shot.json", grid_shot());
+  Result r = run(dir.path(), {"plan", "shot.json", "-o", "plan.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "found")) << describe(r);
+  EXPECT_TRUE(contains(r.out, "steps")) << describe(r);
+  EXPECT_FALSE(contains(r.out, "\"configurations\"")) << describe(r);
+  expect_valid_plan(json::parse(read_file(dir / "plan.json")));
+}
+
+TEST(CliPlan, NoPathExits3WithAReason) {
+  TempDir dir;
+  write_file(dir / "far.json", unreachable_shot());
+  Result r = run(dir.path(), {"plan", "far.json", "--json", "--svg", "far.svg"});
+  ASSERT_EQ(r.code, 3) << describe(r);
+  json plan = json::parse(r.out);
+  EXPECT_EQ(plan.at("status"), "no_path");
+  EXPECT_FALSE(plan.at("reason").get<std::string>().empty());
+  EXPECT_FALSE(plan.contains("configurations"));
+  std::string svg = read_file(dir / "far.svg");
+  EXPECT_TRUE(svg.rfind("<svg", 0) == 0 || svg.rfind("<?xml", 0) == 0) << svg.substr(0, 80);
+
+  r = run(dir.path(), {"plan", "far.json"});
+  EXPECT_EQ(r.code, 3) << describe(r);
+  EXPECT_TRUE(contains(r.err, plan.at("reason").get<std::string>())) << describe(r);
+}
+
+TEST(CliPlan, SearchLimitExits4) {
+  TempDir dir;
+  write_file(dir / "shot.json", grid_shot());
+  // The goal is about twenty footsteps away: one expansion cannot reach it.
+  Result r = run(dir.path(), {"plan", "shot.json", "--json", "--max-expansions", "1"});
+  ASSERT_EQ(r.code, 4) << describe(r);
+  EXPECT_EQ(json::parse(r.out).at("status"), "gave_up");
+}
+
+// --- piles ---
+
+TEST(CliPiles, GeneratedGridIsPlannable) {
+  TempDir dir;
+  Result r = run(dir.path(), {"piles", "--layout", "grid", "--seed", "3", "-o", "x.json", "--svg",
+                              "field.svg"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "seed 3")) << describe(r);
+  ASSERT_TRUE(fs::exists(dir / "x.json"));
+  json shot = json::parse(read_file(dir / "x.json"));
+  EXPECT_FALSE(shot.at("piles").empty());
+  EXPECT_EQ(shot.at("lion").at("start").size(), 4u);
+  std::string svg = read_file(dir / "field.svg");
+  EXPECT_TRUE(svg.rfind("<svg", 0) == 0 || svg.rfind("<?xml", 0) == 0) << svg.substr(0, 80);
+
+  r = run(dir.path(), {"plan", "x.json", "--json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  json plan = json::parse(r.out);
+  EXPECT_EQ(plan.at("status"), "found");
+  EXPECT_EQ(plan.at("configurations").front(), shot.at("lion").at("start"));
+  EXPECT_EQ(plan.at("configurations").back(), shot.at("lion").at("goal"));
+
+  // Same seed, same file.
+  Result again = run(dir.path(), {"piles", "--layout", "grid", "--seed", "3", "-o", "y.json"});
+  ASSERT_EQ(again.code, 0) << describe(again);
+  EXPECT_EQ(read_file(dir / "x.json"), read_file(dir / "y.json"));
+}
+
+TEST(CliPiles, DefaultLayoutIsCompetition) {
+  TempDir dir;
+  Result r = run(dir.path(), {"piles", "-o", "c.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "competition")) << describe(r);
+  EXPECT_TRUE(contains(r.out, "seed 1")) << describe(r);
+  EXPECT_TRUE(fs::exists(dir / "c.json"));
+}
+
+TEST(CliPiles, BadOptionsExit2) {
+  TempDir dir;
+  Result r = run(dir.path(), {"piles", "--layout", "spiral", "-o", "x.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "spiral")) << describe(r);
+  r = run(dir.path(), {"piles", "--count", "-3", "-o", "x.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  r = run(dir.path(), {"piles", "--layout", "grid"});  // no -o
+  EXPECT_EQ(r.code, 2) << describe(r);
+  // A count too small for any layout: generate_layout's std::invalid_argument.
+  r = run(dir.path(), {"piles", "--layout", "grid", "--count", "1", "-o", "x.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_FALSE(r.err.empty());
+  EXPECT_FALSE(fs::exists(dir / "x.json"));
+}
+
+}  // namespace

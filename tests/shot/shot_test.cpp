@@ -1,1 +1,479 @@
+#include "shot/shot.h"
+
 #include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+namespace liondance::shot {
+namespace {
+
+// Line numbers in the comments are the ones the tests below expect.
+const std::string kBase = R"({
+  "piles": [
+    {"x": 0.0, "y": 0.0, "height": 1.0},
+    {"x": 0.0, "y": 0.5, "height": 1.0},
+    {"x": 1.0, "y": 0.0, "height": 1.2, "radius": 0.2},
+    {"x": 1.0, "y": 0.5, "height": 1.2}
+  ],
+  "lion": {
+    "start": [3, 2, 1, 0],
+    "goal": [3, 2, 1, 0]
+  }
+}
+)";
+// line 1  {
+// line 3  pile 0      line 4  pile 1      line 5  pile 2      line 6  pile 3
+// line 7  ]           line 8  "lion"      line 9  start       line 10 goal
+// line 11 }           line 12 }
+
+// kBase with the first occurrence of `from` replaced by `to` (which must be there).
+std::string edit(const std::string& from, const std::string& to, std::string text = kBase) {
+  std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test input lacks: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The ShotError that parsing `text` throws; fails the test when it parses.
+ShotError error_of(const std::string& text) {
+  try {
+    parse_shot(text, "t.json");
+  } catch (const ShotError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a ShotError for:\n" << text;
+  return ShotError("", "<no error>", -1, "");
+}
+
+#define EXPECT_SHOT_ERROR(text, expected_pointer, expected_line) \
+  do {                                                           \
+    ShotError e_ = error_of(text);                               \
+    EXPECT_EQ(e_.pointer(), expected_pointer) << e_.what();      \
+    EXPECT_EQ(e_.line(), expected_line) << e_.what();            \
+    EXPECT_EQ(e_.file(), "t.json");                              \
+  } while (0)
+
+TEST(ParseShot, MinimalFileTakesDefaults) {
+  Shot shot = parse_shot(kBase, "t.json");
+  EXPECT_EQ(shot.file, "t.json");
+  const PlannerInput& in = shot.planner;
+  ASSERT_EQ(in.piles.size(), 4u);
+  EXPECT_DOUBLE_EQ(in.piles[1].y, 0.5);
+  EXPECT_DOUBLE_EQ(in.piles[2].x, 1.0);
+  EXPECT_DOUBLE_EQ(in.piles[2].height, 1.2);
+  EXPECT_DOUBLE_EQ(in.piles[2].radius, 0.2);
+  EXPECT_DOUBLE_EQ(in.piles[0].radius, planner::Pile{}.radius);
+  EXPECT_EQ(in.start, (planner::Configuration{{3, 2, 1, 0}}));
+  EXPECT_EQ(in.goal, (planner::Configuration{{3, 2, 1, 0}}));
+
+  const planner::Limits d;
+  EXPECT_EQ(in.limits.max_step, d.max_step);
+  EXPECT_EQ(in.limits.max_step_up, d.max_step_up);
+  EXPECT_EQ(in.limits.max_step_down, d.max_step_down);
+  EXPECT_EQ(in.limits.min_spread, d.min_spread);
+  EXPECT_EQ(in.limits.max_spread, d.max_spread);
+  EXPECT_EQ(in.limits.max_height_gap, d.max_height_gap);
+  EXPECT_EQ(in.limits.min_separation, d.min_separation);
+  EXPECT_EQ(in.limits.max_separation, d.max_separation);
+  EXPECT_TRUE(std::isinf(in.limits.max_swing_lift));
+  const planner::CostWeights c;
+  EXPECT_EQ(in.costs.step, c.step);
+  EXPECT_EQ(in.costs.distance, c.distance);
+  EXPECT_EQ(in.costs.climb, c.climb);
+  EXPECT_EQ(in.costs.posture, c.posture);
+}
+
+TEST(ParseShot, ReadsEveryLimitAndCost) {
+  std::string text = edit(R"("goal": [3, 2, 1, 0])", R"("goal": [0, 1, 2, 3],
+    "limits": {"max_step": 1.1, "max_step_up": 0.4, "max_step_down": 0.7, "min_spread": 0.3,
+               "max_spread": 0.9, "max_height_gap": 0.5, "min_separation": 0.8,
+               "max_separation": 1.5, "max_swing_lift": 0.35},
+    "costs": {"step": 0.2, "distance": 2.0, "climb": 0.0, "posture": 0.3})");
+  PlannerInput in = parse_shot(text, "t.json").planner;
+  EXPECT_EQ(in.goal, (planner::Configuration{{0, 1, 2, 3}}));
+  EXPECT_DOUBLE_EQ(in.limits.max_step, 1.1);
+  EXPECT_DOUBLE_EQ(in.limits.max_step_up, 0.4);
+  EXPECT_DOUBLE_EQ(in.limits.max_step_down, 0.7);
+  EXPECT_DOUBLE_EQ(in.limits.min_spread, 0.3);
+  EXPECT_DOUBLE_EQ(in.limits.max_spread, 0.9);
+  EXPECT_DOUBLE_EQ(in.limits.max_height_gap, 0.5);
+  EXPECT_DOUBLE_EQ(in.limits.min_separation, 0.8);
+  EXPECT_DOUBLE_EQ(in.limits.max_separation, 1.5);
+  EXPECT_DOUBLE_EQ(in.limits.max_swing_lift, 0.35);
+  EXPECT_DOUBLE_EQ(in.costs.step, 0.2);
+  EXPECT_DOUBLE_EQ(in.costs.distance, 2.0);
+  EXPECT_DOUBLE_EQ(in.costs.climb, 0.0);
+  EXPECT_DOUBLE_EQ(in.costs.posture, 0.3);
+}
+
+TEST(ParseShot, PartialLimitsKeepTheOtherDefaults) {
+  std::string text =
+      edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0], "limits": {"max_step": 0.9})");
+  PlannerInput in = parse_shot(text, "t.json").planner;
+  EXPECT_DOUBLE_EQ(in.limits.max_step, 0.9);
+  EXPECT_EQ(in.limits.max_spread, planner::Limits{}.max_spread);
+  EXPECT_EQ(in.costs.posture, planner::CostWeights{}.posture);
+}
+
+TEST(ParseShot, AcceptsExtraFieldsAnywhere) {
+  std::string text =
+      edit(R"("piles": [)", R"("title": "Figure 8", "render": {"spp": [1, 2.5, null, true]},
+  "piles": [)");
+  text =
+      edit(R"("height": 1.0},)", R"("height": 1.0, "colour": "red\u00e9\ud83d\ude00\n"},)", text);
+  text = edit(R"("goal": [3, 2, 1, 0])",
+              R"("goal": [3, 2, 1, 0], "name": {"a/b~c": false}, "limits": {"note": "x"},
+    "costs": {"unit": "s"})",
+              text);
+  PlannerInput in = parse_shot(text, "t.json").planner;
+  EXPECT_EQ(in.piles.size(), 4u);
+}
+
+TEST(ParseShot, CrlfLineEndingsCountLines) {
+  std::string text;
+  for (char c : kBase) {
+    if (c == '\n') text += '\r';
+    text += c;
+  }
+  EXPECT_NO_THROW(parse_shot(text, "t.json"));
+  EXPECT_SHOT_ERROR(edit("[3, 2, 1, 0]", "[3, 2, 9, 0]", text), "/lion/start/2", 9);
+}
+
+TEST(ShotErrors, MissingFieldsNameTheObjectThatLacksThem) {
+  EXPECT_SHOT_ERROR(edit(R"("y": 0.5, "height": 1.0)", R"("y": 0.5)"), "/piles/1/height", 4);
+  EXPECT_SHOT_ERROR(edit(R"({"x": 1.0, "y": 0.5, )", R"({"y": 0.5, )"), "/piles/3/x", 6);
+  EXPECT_SHOT_ERROR(edit(R"(,
+    "goal": [3, 2, 1, 0])",
+                         ""),
+                    "/lion/goal", 8);
+  EXPECT_SHOT_ERROR(R"({"lion": {"start": [0, 0, 0, 0], "goal": [0, 0, 0, 0]}})", "/piles", 1);
+  EXPECT_SHOT_ERROR(R"({
+  "piles": [{"x": 0, "y": 0, "height": 1}]
+})",
+                    "/lion", 1);
+  ShotError e = error_of(edit(R"("y": 0.5, "height": 1.0)", R"("y": 0.5)"));
+  EXPECT_NE(std::string(e.what()).find("height"), std::string::npos);
+}
+
+TEST(ShotErrors, WrongTypes) {
+  EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.0,)", R"({"x": "0.0", "y": 0.0,)"), "/piles/0/x", 3);
+  EXPECT_EQ(error_of(edit(R"({"x": 0.0, "y": 0.0,)", R"({"x": "0.0", "y": 0.0,)")).problem(),
+            "expected a number, got a string");
+  EXPECT_SHOT_ERROR(edit(R"("start": [3, 2, 1, 0])", R"("start": "3 2 1 0")"), "/lion/start", 9);
+  EXPECT_SHOT_ERROR(edit(R"("start": [3, 2, 1, 0])", R"("start": [3, null, 1, 0])"),
+                    "/lion/start/1", 9);
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": true})"), "/piles/3/height", 6);
+  EXPECT_SHOT_ERROR(R"([1, 2])", "", 1);
+  EXPECT_SHOT_ERROR(edit(R"("piles": [)", R"("piles": {"a": 1}, "p": [)"), "/piles", 2);
+  EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5, "height": 1.0},)", R"(7,)"), "/piles/1", 4);
+  EXPECT_SHOT_ERROR(edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0], "limits": [])"),
+                    "/lion/limits", 10);
+  EXPECT_SHOT_ERROR(
+      edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0], "costs": {"climb": "x"})"),
+      "/lion/costs/climb", 10);
+}
+
+TEST(ShotErrors, PileIndices) {
+  ShotError e = error_of(edit("[3, 2, 1, 0]", "[3, 2, 25, 0]"));
+  EXPECT_EQ(e.pointer(), "/lion/start/2");
+  EXPECT_EQ(e.line(), 9);
+  EXPECT_EQ(e.problem(), "index out of range: 25, field has 4 piles");
+  EXPECT_SHOT_ERROR(edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 4])"), "/lion/goal/3", 10);
+  EXPECT_SHOT_ERROR(edit("[3, 2, 1, 0]", "[3, -1, 1, 0]"), "/lion/start/1", 9);
+  EXPECT_SHOT_ERROR(edit("[3, 2, 1, 0]", "[3, 2, 1.5, 0]"), "/lion/start/2", 9);
+  EXPECT_SHOT_ERROR(edit("[3, 2, 1, 0]", "[3, 2, 1, 1e999]"), "/lion/start/3", 9);
+  // 2.0 is an integer written as a decimal: accepted.
+  EXPECT_EQ(parse_shot(edit("[3, 2, 1, 0]", "[3, 2.0, 1, 0]"), "t.json").planner.start[1], 2u);
+}
+
+TEST(ShotErrors, ConfigurationsNeedExactlyFourLegs) {
+  EXPECT_SHOT_ERROR(edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1])"), "/lion/goal", 10);
+  EXPECT_SHOT_ERROR(edit("[3, 2, 1, 0]", "[3, 2, 1, 0, 1]"), "/lion/start", 9);
+  EXPECT_SHOT_ERROR(edit("[3, 2, 1, 0]", "[]"), "/lion/start", 9);
+}
+
+TEST(ShotErrors, PileValues) {
+  EXPECT_SHOT_ERROR(edit(R"("radius": 0.2)", R"("radius": -0.2)"), "/piles/2/radius", 5);
+  EXPECT_EQ(error_of(edit(R"("radius": 0.2)", R"("radius": -0.2)")).problem(),
+            "expected a positive number, got -0.2");
+  EXPECT_SHOT_ERROR(edit(R"("radius": 0.2)", R"("radius": 0)"), "/piles/2/radius", 5);
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2, "radius")", R"("height": -0.1, "radius")"),
+                    "/piles/2/height", 5);
+  // Height zero is a plate on the ground: allowed.
+  EXPECT_NO_THROW(parse_shot(edit(R"("height": 1.2, "radius")", R"("height": 0, "radius")"), "t"));
+  EXPECT_SHOT_ERROR(R"({"piles": [], "lion": {"start": [0, 0, 0, 0], "goal": [0, 0, 0, 0]}})",
+                    "/piles", 1);
+}
+
+TEST(ShotErrors, NonFiniteNumbers) {
+  EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 0.0, "y": 1e999,)"), "/piles/1/y", 4);
+  EXPECT_EQ(error_of(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 0.0, "y": 1e999,)")).problem(),
+            "expected a finite number, got 1e999");
+  EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": -1E+400, "y": 0.5,)"), "/piles/1/x",
+                    4);
+  EXPECT_SHOT_ERROR(edit(R"("goal": [3, 2, 1, 0])",
+                         R"("goal": [3, 2, 1, 0],
+    "limits": {"max_step": 1e999})"),
+                    "/lion/limits/max_step", 11);
+  // NaN and Infinity are not JSON: a syntax error, still located at the field.
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": NaN})"), "/piles/3/height", 6);
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": -Infinity})"), "/piles/3/height", 6);
+  // Underflow is just zero.
+  EXPECT_NO_THROW(parse_shot(edit(R"("y": 0.0,)", R"("y": 1e-999,)"), "t.json"));
+}
+
+TEST(ShotErrors, OverlappingPlatesNameBothPiles) {
+  // Pile 3 at 0.3 m from pile 2 (radii 0.2 + 0.19).
+  std::string text = edit(R"({"x": 1.0, "y": 0.5,)", R"({"x": 1.0, "y": 0.3,)");
+  ShotError e = error_of(text);
+  EXPECT_EQ(e.pointer(), "/piles/3");
+  EXPECT_EQ(e.line(), 6);
+  EXPECT_NE(e.problem().find("pile 3"), std::string::npos) << e.problem();
+  EXPECT_NE(e.problem().find("pile 2"), std::string::npos) << e.problem();
+  // The same position as another pile.
+  EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 0.0, "y": 0.0,)"), "/piles/1", 4);
+  // Touching plates are fine.
+  EXPECT_NO_THROW(parse_shot(R"({"piles": [{"x": 0, "y": 0, "height": 1, "radius": 0.25},
+    {"x": 0.5, "y": 0, "height": 1, "radius": 0.25}],
+    "lion": {"start": [0, 1, 0, 1], "goal": [0, 1, 0, 1]}})",
+                             "t.json"));
+}
+
+TEST(ShotErrors, OverlapCheckSeesAcrossCellsAndBigPlates) {
+  // One large plate far from the origin swallowing a small one in the next grid cell.
+  std::string text = R"({"piles": [
+  {"x": 103.0, "y": 100.0, "height": 1, "radius": 2.0},
+  {"x": 0, "y": 0, "height": 1},
+  {"x": 104.5, "y": 100.0, "height": 1},
+  {"x": 106.0, "y": 100.0, "height": 1}],
+  "lion": {"start": [0, 1, 2, 3], "goal": [0, 1, 2, 3]}})";
+  ShotError e = error_of(text);
+  EXPECT_EQ(e.pointer(), "/piles/2");
+  EXPECT_EQ(e.line(), 4);
+}
+
+TEST(ShotErrors, LimitsAndCosts) {
+  auto with = [](const std::string& extra) {
+    return edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0],
+)" + extra);
+  };
+  ShotError e = error_of(with(R"(    "limits": {"max_step_up": 0.5,
+      "max_step": -1})"));
+  EXPECT_EQ(e.pointer(), "/lion/limits/max_step");
+  EXPECT_EQ(e.line(), 12);
+  EXPECT_STREQ(e.what(), "t.json:12: /lion/limits/max_step: expected a positive number, got -1");
+
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"max_step_down": 0})"), "/lion/limits/max_step_down",
+                    11);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"min_spread": 1.2})"), "/lion/limits/min_spread", 11);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"max_spread": 0.1})"), "/lion/limits/max_spread", 11);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {
+      "max_separation": 0.9,
+      "min_separation": 1.0})"),
+                    "/lion/limits/min_separation", 13);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"max_swing_lift": -0.1})"),
+                    "/lion/limits/max_swing_lift", 11);
+  EXPECT_TRUE(std::isinf(parse_shot(with(R"(    "limits": {"max_swing_lift": null})"), "t")
+                             .planner.limits.max_swing_lift));
+  EXPECT_SHOT_ERROR(with(R"(    "costs": {"step": 0.1,
+      "posture": -0.2})"),
+                    "/lion/costs/posture", 12);
+  EXPECT_SHOT_ERROR(with(R"(    "costs": {"distance": 1e999})"), "/lion/costs/distance", 11);
+}
+
+TEST(ShotErrors, LineOfTheValueNotTheKey) {
+  // Several values share a line; the bad value sits on the line after its key.
+  std::string text = R"({"piles": [{"x": 0, "y": 0, "height": 1}, {"x": 1,
+  "y": 0, "height":
+  -1}], "lion": {"start": [0, 0, 0, 0], "goal": [0, 0, 0, 0]}})";
+  EXPECT_SHOT_ERROR(text, "/piles/1/height", 3);
+  std::string one_line =
+      R"({"piles": [{"x": 0, "y": 0, "height": 1}], "lion": {"start": [0, 0, 0, 0], "goal": [0, 0, 7, 0]}})";
+  EXPECT_SHOT_ERROR(one_line, "/lion/goal/2", 1);
+  std::string spread = R"({"piles": [{"x": 0, "y": 0, "height": 1}],
+  "lion": {"start": [0, 0, 0, 0], "goal": [
+    0,
+    0,
+    0,
+    5
+  ]}})";
+  EXPECT_SHOT_ERROR(spread, "/lion/goal/3", 6);
+}
+
+TEST(ShotErrors, MalformedJson) {
+  // Trailing comma after the last pile (line 6).
+  std::string trailing = edit(R"("height": 1.2}
+  ],)",
+                              R"("height": 1.2},
+  ],)");
+  ShotError e = error_of(trailing);
+  EXPECT_EQ(e.line(), 6) << e.what();
+  EXPECT_NE(std::string(e.what()).find("t.json:6:"), std::string::npos) << e.what();
+  // Trailing comma in an object.
+  EXPECT_EQ(error_of(edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0],)")).line(), 10);
+  // Missing final brace: reported on the last line with content.
+  std::string unclosed = kBase.substr(0, kBase.rfind('}'));
+  EXPECT_EQ(error_of(unclosed).line(), 11);
+  // Missing comma between members on lines 9 and 10.
+  EXPECT_EQ(error_of(edit(R"("start": [3, 2, 1, 0],)", R"("start": [3, 2, 1, 0])")).line(), 10);
+  // Unterminated string, bad literal, bad number, garbage after the document.
+  EXPECT_EQ(error_of(edit(R"("height": 1.2})", R"("height": "1.2})")).line(), 6);
+  EXPECT_EQ(error_of(edit(R"("height": 1.2})", R"("height": tru})")).line(), 6);
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": 01.2})"), "/piles/3/height", 6);
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": 1.})"), "/piles/3/height", 6);
+  EXPECT_EQ(error_of(kBase + "x\n").line(), 13);
+  EXPECT_EQ(error_of("").line(), 1);
+  EXPECT_EQ(error_of("\n\n   \n").line(), 1);
+  // Single quotes are not JSON.
+  EXPECT_EQ(error_of("{\n'piles': []}").line(), 2);
+  // Duplicate members would be ambiguous.
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": 1.2, "height": 2})"), "/piles/3/height",
+                    6);
+  // Malformed text says so in the message.
+  EXPECT_NE(error_of(unclosed).problem().find("JSON"), std::string::npos);
+}
+
+TEST(ShotErrors, TooManyPiles) {
+  std::string text = "{\"piles\": [\n";
+  const std::size_t n = planner::kMaxPiles + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    text += "{\"x\": " + std::to_string(i % 300) + ", \"y\": " + std::to_string(i / 300) +
+            ", \"height\": 1}";
+    text += i + 1 < n ? ",\n" : "\n";
+  }
+  text += "], \"lion\": {\"start\": [0, 1, 2, 3], \"goal\": [0, 1, 2, 3]}}";
+  EXPECT_SHOT_ERROR(text, "/piles", 1);
+}
+
+TEST(ShotErrors, WhatReadsFileLinePointerProblem) {
+  ShotError with_line("a.json", "/p", 3, "bad");
+  EXPECT_STREQ(with_line.what(), "a.json:3: /p: bad");
+  ShotError no_line("a.json", "", 0, "cannot open");
+  EXPECT_STREQ(no_line.what(), "a.json: cannot open");
+  ShotError no_pointer("a.json", "", 4, "invalid JSON");
+  EXPECT_STREQ(no_pointer.what(), "a.json:4: invalid JSON");
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "shot_test_XXXXXX").string();
+    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
+    path_ = pattern;
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+TEST(LoadShot, MissingFileNamesIt) {
+  TempDir dir;
+  std::filesystem::path missing = dir.path() / "nope.json";
+  try {
+    load_shot(missing);
+    FAIL() << "no error for a missing file";
+  } catch (const ShotError& e) {
+    EXPECT_EQ(e.pointer(), "");
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.file(), missing.string());
+    EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos);
+  }
+  EXPECT_THROW(load_shot(dir.path()), ShotError);
+}
+
+TEST(LoadShot, ReadsAFileAndReportsItsName) {
+  TempDir dir;
+  std::filesystem::path file = dir.path() / "shot.json";
+  {
+    std::ofstream out(file);
+    out << edit("[3, 2, 1, 0]", "[3, 2, 1, 0]");
+  }
+  Shot shot = load_shot(file);
+  EXPECT_EQ(shot.file, file.string());
+  EXPECT_EQ(shot.planner.piles.size(), 4u);
+  {
+    std::ofstream out(file);
+    out << edit("[3, 2, 1, 0]", "[3, 2, 1, 40]");
+  }
+  try {
+    load_shot(file);
+    FAIL() << "no error";
+  } catch (const ShotError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(e.line(), 9);
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ":9: /lion/start/3: ", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(PlannerInputJson, RoundTripsWithinAMillimetre) {
+  PlannerInput in;
+  for (int i = 0; i < 30; ++i) {
+    planner::Pile p;
+    p.x = 0.6123456 * (i % 6) - 1.0;
+    p.y = 0.5987654 * (i / 6) + 1e-5;
+    p.height = 1.0 + 0.0137 * i;
+    p.radius = i % 2 ? 0.19 : 0.2044;
+    in.piles.push_back(p);
+  }
+  in.start = {{7, 6, 1, 0}};
+  in.goal = {{29, 28, 23, 22}};
+  in.limits.max_step = 1.05;
+  in.limits.min_spread = 0.123456789;
+  in.limits.max_swing_lift = 0.4;
+  in.costs.posture = 0.0001;
+  in.costs.climb = 0.0;
+
+  std::string text = planner_input_json(in);
+  PlannerInput out = parse_shot(text, "rt.json").planner;
+  ASSERT_EQ(out.piles.size(), in.piles.size());
+  for (std::size_t i = 0; i < in.piles.size(); ++i) {
+    EXPECT_NEAR(out.piles[i].x, in.piles[i].x, 1e-3) << i;
+    EXPECT_NEAR(out.piles[i].y, in.piles[i].y, 1e-3) << i;
+    EXPECT_NEAR(out.piles[i].height, in.piles[i].height, 1e-3) << i;
+    EXPECT_NEAR(out.piles[i].radius, in.piles[i].radius, 1e-3) << i;
+  }
+  EXPECT_EQ(out.start, in.start);
+  EXPECT_EQ(out.goal, in.goal);
+  EXPECT_NEAR(out.limits.max_step, 1.05, 1e-9);
+  EXPECT_NEAR(out.limits.min_spread, 0.123456789, 1e-9);
+  EXPECT_NEAR(out.limits.max_swing_lift, 0.4, 1e-9);
+  EXPECT_NEAR(out.limits.max_separation, planner::Limits{}.max_separation, 1e-9);
+  EXPECT_NEAR(out.costs.posture, 0.0001, 1e-12);
+  EXPECT_EQ(out.costs.climb, 0.0);
+
+  // Millimetres, one pile a line.
+  EXPECT_NE(text.find(R"({"x": -1.000, "y": 0.000, "height": 1.000, "radius": 0.204})"),
+            std::string::npos)
+      << text;
+  std::size_t pile_lines = 0;
+  for (std::size_t at = text.find("\n    {\"x\": "); at != std::string::npos;
+       at = text.find("\n    {\"x\": ", at + 1))
+    ++pile_lines;
+  EXPECT_EQ(pile_lines, in.piles.size());
+  EXPECT_EQ(text.find("-0.000"), std::string::npos);
+}
+
+TEST(PlannerInputJson, InfiniteSwingLiftIsLeftOut) {
+  PlannerInput in;
+  in.piles = {planner::Pile{0, 0, 1, 0.19}, planner::Pile{1, 0, 1, 0.19}};
+  in.start = in.goal = {{0, 1, 0, 1}};
+  std::string text = planner_input_json(in);
+  EXPECT_EQ(text.find("max_swing_lift"), std::string::npos);
+  EXPECT_EQ(text.rfind("{\n  \"piles\": [\n", 0), 0u) << text;
+  EXPECT_TRUE(std::isinf(parse_shot(text, "t").planner.limits.max_swing_lift));
+  // Written twice, the same text: the writer is deterministic.
+  EXPECT_EQ(planner_input_json(parse_shot(text, "t").planner), text);
+}
+
+}  // namespace
+}  // namespace liondance::shot
