@@ -39,7 +39,9 @@ void plan(benchmark::State& state, lp::Algorithm algorithm) {
   lp::Plan result;
   for (auto _ : state) {
     result = c.planner->plan(c.layout.start, c.layout.goal, options);
-    benchmark::DoNotOptimize(result.cost);
+    // Not DoNotOptimize(result.cost): benchmark 1.7's "+r" asm constraint can put a double in a
+    // general register and hand back garbage under GCC 12.
+    benchmark::ClobberMemory();
   }
   if (result.status != lp::PlanStatus::kFound) {
     state.SkipWithError(result.reason.c_str());

@@ -80,6 +80,11 @@ int run_piles(const PilesArgs& args) {
     write_file_atomically(args.svg, planner::plan_svg(layout.piles, {}, svg));
   }
 
+  if (int(layout.raised.size()) < options.tall)
+    std::cerr << fmt::format(
+        "liondance piles: note: only {} of the {} requested poles could be raised without "
+        "making the field unsolvable\n",
+        layout.raised.size(), options.tall);
   std::string raised;
   for (std::size_t i = 0; i < layout.raised.size(); ++i)
     raised += (i ? ", " : " (") + std::to_string(layout.raised[i]) +

@@ -180,13 +180,13 @@ int run_plan(const PlanArgs& args) {
                              plan.configurations.empty() ? 0 : plan.configurations.size() - 1,
                              plan.cost, planner::algorithm_name(plan.algorithm));
     if (std::isfinite(plan.bound)) std::cout << fmt::format(", within {:g}x optimal", plan.bound);
-    std::cout << fmt::format("), expanded {}, generated {}, {:.3f} s\n", plan.expanded,
-                             plan.generated, plan.seconds);
+    std::cout << fmt::format("), expanded {}, generated {}, {:.3f} ms\n", plan.expanded,
+                             plan.generated, 1e3 * plan.seconds);
   } else {
-    std::cout << fmt::format("{}: {} ({}), expanded {}, generated {}, {:.3f} s\n", shot.file,
+    std::cout << fmt::format("{}: {} ({}), expanded {}, generated {}, {:.3f} ms\n", shot.file,
                              planner::status_name(plan.status),
                              planner::algorithm_name(plan.algorithm), plan.expanded, plan.generated,
-                             plan.seconds);
+                             1e3 * plan.seconds);
     std::cerr << "liondance plan: " << shot.file << ": "
               << (plan.status == planner::PlanStatus::kNoPath ? "no path" : "gave up") << ": "
               << (plan.reason.empty() ? "(no reason given)" : plan.reason) << "\n";

@@ -57,7 +57,9 @@
 // climb onto it; the raise is kept if the layout stays solvable (the next tries then come from
 // the new plan), else undone. This stops at K raised or when no candidate is left, so as many
 // as possible up to K are raised (a greedy maximal set: each kept raise leaves the set
-// solvable); Layout::raised lists them in the order raised.
+// solvable); Layout::raised lists them in the order raised. When fewer than K could be raised
+// (a narrow lane where every pole is needed), the next attempts' fields are tried too and the
+// first with K raised, else the one with the most, is returned.
 //
 // Determinism: own xoshiro256** generator seeded by splitmix64, own sine (a polynomial), only
 // +, -, *, / and sqrt on doubles, stable sorts with index tie-breaks: the same options give
@@ -635,6 +637,7 @@ Layout generate_layout(const LayoutOptions& options, const Limits& limits) {
     throw std::invalid_argument("layout: tall must be >= 0, got " + std::to_string(options.tall));
 
   std::string why = "no attempt produced a field";
+  std::optional<Layout> best_tall;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     Rng rng(attempt_seed(kind, options.seed, attempt));
     Draft d;
@@ -673,9 +676,15 @@ Layout generate_layout(const LayoutOptions& options, const Limits& limits) {
       continue;
     }
     Layout layout{std::move(d.piles), *start, *goal, {}};
-    if (options.tall > 0) raise_tall(layout, limits, std::move(plan), options.tall);
-    return layout;
+    if (options.tall == 0) return layout;
+    // A narrow lane may have no pole that can be raised without cutting it: try the next
+    // attempt's field, keeping the one with the most raised poles.
+    raise_tall(layout, limits, std::move(plan), options.tall);
+    if (int(layout.raised.size()) == options.tall) return layout;
+    if (!best_tall || layout.raised.size() > best_tall->raised.size())
+      best_tall = std::move(layout);
   }
+  if (best_tall) return *std::move(best_tall);
   throw std::runtime_error(std::string("layout ") + layout_name(kind) + " seed " +
                            std::to_string(options.seed) + ": no solvable layout in " +
                            std::to_string(kAttempts) + " attempts; last: " + why);
