@@ -3,3 +3,16 @@ add_executable(planner_bench planner_bench.cpp)
 target_link_libraries(planner_bench PRIVATE liondance::planner benchmark::benchmark)
 target_include_directories(planner_bench PRIVATE ${PROJECT_SOURCE_DIR})
 liondance_target_defaults(planner_bench)
+
+# Raw Embree incoherent ray throughput vs the path tracer's rays/s (docs/render.md).
+add_executable(embree_rays_bench embree_rays_bench.cpp)
+target_link_libraries(embree_rays_bench PRIVATE liondance::render embree TBB::tbb
+                      benchmark::benchmark)
+target_include_directories(embree_rays_bench PRIVATE ${PROJECT_SOURCE_DIR})
+liondance_target_defaults(embree_rays_bench)
+
+# The path tracer's rays/s on the small reference scene, 1 to 8 threads (docs/render.md).
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE liondance::render benchmark::benchmark)
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
+liondance_target_defaults(render_bench)

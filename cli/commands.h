@@ -21,5 +21,6 @@ using Runner = std::function<int()>;
 Runner add_plan_command(CLI::App& app);
 Runner add_piles_command(CLI::App& app);
 Runner add_version_command(CLI::App& app);
+Runner add_render_gltf_command(CLI::App& app);
 
 }  // namespace liondance::cli

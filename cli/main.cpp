@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(cli::add_plan_command);
   add(cli::add_piles_command);
   add(cli::add_version_command);
+  add(cli::add_render_gltf_command);
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,29 @@
 # The path tracer. It renders meshes, materials, lights and a camera; it knows nothing of lions.
 add_library(liondance_render
   library_versions.cpp
+  # Output side (colour management, EXR, previews): docs/colour-and-output.md
+  colour.cpp
+  exr_output.cpp
+  film_output.cpp
+  gltf_scene.cpp
+  oiio_texture.cpp
+  output_file.cpp
+  preview.cpp
+  # Light transport (the path tracer's core): docs/render.md
+  bsdf.cpp
+  camera.cpp
+  distribution.cpp
+  embree_scene.cpp
+  environment.cpp
+  film.cpp
+  filter.cpp
+  integrator.cpp
+  lights.cpp
+  math.cpp
+  progress.cpp
+  renderer.cpp
+  sampler.cpp
+  texture.cpp
 )
 add_library(liondance::render ALIAS liondance_render)
 target_include_directories(liondance_render PUBLIC ${PROJECT_SOURCE_DIR})
@@ -8,3 +31,11 @@ target_link_libraries(liondance_render
   PUBLIC liondance::core
   PRIVATE embree OpenEXR::OpenEXR OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO TBB::tbb)
 liondance_target_defaults(liondance_render)
+
+# The project's OCIO config: found beside an installed executable (share/liondance/ocio), else
+# in the source tree.
+target_compile_definitions(liondance_render PRIVATE
+  LIONDANCE_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/ocio/config.ocio"
+  LIONDANCE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(liondance_render PRIVATE TinyGLTF::TinyGLTF)
+install(FILES ocio/config.ocio DESTINATION share/liondance/ocio)

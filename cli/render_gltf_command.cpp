@@ -1,0 +1,192 @@
+// liondance render-gltf SCENE.glb -o OUT.exr: renders a glTF 2.0 scene with the path tracer and
+// writes a multi-layer scene-linear EXR (and optionally a display-referred preview).
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include "cli/commands.h"
+#include "cli/number_arg.h"
+#include "render/colour.h"
+#include "render/exr_output.h"
+#include "render/film_output.h"
+#include "render/gltf_scene.h"
+#include "render/oiio_texture.h"
+#include "render/preview.h"
+#include "render/progress.h"
+#include "render/renderer.h"
+
+namespace liondance::cli {
+
+namespace {
+
+struct RenderGltfArgs {
+  std::string scene;
+  std::string output;
+  std::string spp = "16";
+  std::string width = "640";
+  std::string height = "360";
+  std::string bounces = "8";
+  std::string threads = "0";
+  std::string frame = "0";
+  std::string seed = "0";
+  std::string preview;
+  std::string ocio;
+  bool half = false;
+  std::string compression = "zip";
+  bool quiet = false;
+};
+
+int bad_input(const std::string& message) {
+  std::cerr << "liondance render-gltf: " << message << "\n";
+  return kExitBadInput;
+}
+
+// A whole number in [low, high], or nullopt.
+std::optional<int> parse_int(const std::string& text, int low, int high) {
+  std::optional<std::uint64_t> n = parse_count(text);
+  if (!n || *n < std::uint64_t(low) || *n > std::uint64_t(high)) return std::nullopt;
+  return int(*n);
+}
+
+// FNV-1a of the scene file, so an EXR says which bytes made it.
+std::string file_hash(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
+    h ^= static_cast<unsigned char>(*it);
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+int run_render_gltf(const RenderGltfArgs& args) {
+  // Check the command line before any work
+  render::RenderSettings settings;
+  std::optional<int> spp = parse_int(args.spp, 1, 1 << 20);
+  if (!spp) return bad_input("--spp must be a whole number >= 1, got '" + args.spp + "'");
+  std::optional<int> width = parse_int(args.width, 1, 1 << 15);
+  if (!width) return bad_input("--width must be in 1..32768, got '" + args.width + "'");
+  std::optional<int> height = parse_int(args.height, 1, 1 << 15);
+  if (!height) return bad_input("--height must be in 1..32768, got '" + args.height + "'");
+  std::optional<int> bounces = parse_int(args.bounces, 0, 1024);
+  if (!bounces) return bad_input("--bounces must be in 0..1024, got '" + args.bounces + "'");
+  std::optional<int> threads = parse_int(args.threads, 0, 4096);
+  if (!threads) return bad_input("--threads must be in 0..4096, got '" + args.threads + "'");
+  std::optional<int> frame = parse_int(args.frame, 0, std::numeric_limits<int>::max());
+  if (!frame) return bad_input("--frame must be a whole number >= 0, got '" + args.frame + "'");
+  std::optional<std::uint64_t> seed = parse_count(args.seed);
+  if (!seed || *seed > 0xffffffffull)
+    return bad_input("--seed must be in 0..4294967295, got '" + args.seed + "'");
+  std::optional<render::Compression> compression = render::parse_compression(args.compression);
+  if (!compression)
+    return bad_input("--compression must be zip, piz, dwaa or none, got '" + args.compression +
+                     "'");
+  std::filesystem::path output = args.output;
+  if (output.extension() != ".exr") return bad_input("-o must name an .exr file: " + args.output);
+  for (const std::filesystem::path& out : {output, std::filesystem::path(args.preview)}) {
+    std::error_code ec;
+    std::filesystem::path dir = out.parent_path().empty() ? "." : out.parent_path();
+    if (!out.empty() && !std::filesystem::is_directory(dir, ec))
+      return bad_input("no such directory for " + out.string());
+  }
+  if (!args.preview.empty() && !render::preview_format_supported(args.preview))
+    return bad_input("--preview: no image format for " + args.preview + " (use .png or .jpg)");
+  settings.spp = *spp;
+  settings.width = *width;
+  settings.height = *height;
+  settings.max_bounces = settings.max_diffuse_bounces = settings.max_glossy_bounces = *bounces;
+  settings.threads = *threads;
+  settings.frame = *frame;
+  settings.seed = std::uint32_t(*seed);
+
+  try {
+    // Colour management and the scene
+    render::ColourConfig colour = render::ColourConfig::load(args.ocio);
+    render::ExrMetadata metadata;
+    metadata.colour_space = colour.working_space();
+    metadata.chromaticities = colour.chromaticities(colour.working_space());
+    render::OiioTextures textures(colour);
+    render::GltfScene gltf = render::load_gltf(args.scene, colour, textures,
+                                               float(settings.width) / float(settings.height));
+    for (const std::string& w : gltf.warnings)
+      std::cerr << "liondance render-gltf: warning: " << args.scene << ": " << w << "\n";
+
+    // Render with a progress bar (plain lines when stderr is not a terminal)
+    std::unique_ptr<render::ProgressReporter> progress;
+    if (!args.quiet) progress = std::make_unique<render::ProgressReporter>(stderr, "render");
+    render::RenderResult result =
+        render::render(gltf.scene, settings, [&](std::uint64_t done, std::uint64_t total) {
+          if (progress) progress->update(done, total);
+        });
+    if (progress) progress->finish();
+
+    // The EXR in the working space, tagged, with the camera and provenance
+    metadata.camera = render::exr_camera(gltf.scene.camera, settings.width, settings.height);
+    metadata.samples_per_pixel = settings.spp;
+    metadata.render_seconds = result.stats.build_seconds + result.stats.render_seconds;
+    metadata.frame = settings.frame;
+    metadata.strings = {{"liondance:scene", std::filesystem::path(args.scene).filename().string()},
+                        {"liondance:sceneHash", file_hash(args.scene)},
+                        {"liondance:ocioConfig", colour.source()}};
+    std::vector<render::ImageLayer> layers = render::exr_layers(result.film, args.half);
+    render::write_exr(output, settings.width, settings.height, layers, metadata, *compression);
+
+    if (!args.preview.empty()) {
+      const render::FilmLayer& beauty = result.film.layer("beauty");
+      render::write_preview(args.preview, settings.width, settings.height,
+                            int(beauty.channels.size()), beauty.pixels.data(), colour,
+                            colour.working_space());
+    }
+    std::cout << "wrote " << output.string() << " (" << settings.width << "x" << settings.height
+              << ", " << settings.spp << " spp, " << metadata.render_seconds << " s)";
+    if (!args.preview.empty()) std::cout << " and " << args.preview;
+    std::cout << "\n";
+  } catch (const std::invalid_argument& e) {
+    // Missing or corrupt scene, texture or config; unsupported required extension
+    return bad_input(e.what());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_render_gltf_command(CLI::App& app) {
+  auto args = std::make_shared<RenderGltfArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "render-gltf", "Render a glTF 2.0 scene (.gltf/.glb) to a multi-layer scene-linear EXR");
+  cmd->add_option("scene", args->scene, "The .gltf or .glb file")->required();
+  cmd->add_option("-o,--output", args->output, "The EXR to write (atomically)")->required();
+  cmd->add_option("--spp", args->spp, "Samples per pixel (default 16)");
+  cmd->add_option("--width", args->width, "Image width in pixels (default 640)");
+  cmd->add_option("--height", args->height, "Image height in pixels (default 360)");
+  cmd->add_option("--bounces", args->bounces, "Maximum path bounces (default 8)");
+  cmd->add_option("--threads", args->threads, "Render threads; 0 = all cores (default)");
+  cmd->add_option("--frame", args->frame, "Frame number for the sampler seed and metadata");
+  cmd->add_option("--seed", args->seed, "Sampler seed (default 0)");
+  cmd->add_option("--preview", args->preview,
+                  "Also write a display-referred preview (.png/.jpg): sRGB, ACES 1.0 - SDR Video");
+  cmd->add_option("--ocio", args->ocio,
+                  "OpenColorIO config (default: $OCIO, else the project's ACES config)");
+  cmd->add_flag("--half", args->half,
+                "Half-float colour and normal layers (Z, P, samples stay float)");
+  cmd->add_option("--compression", args->compression,
+                  "EXR compression: zip (default), piz, dwaa, none");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
+  return [args] { return run_render_gltf(*args); };
+}
+
+}  // namespace liondance::cli

@@ -1,0 +1,94 @@
+#pragma once
+// The ray-tracing acceleration structures, on Embree 3 (kept out of this header: pimpl).
+//
+// - One RTCDevice per EmbreeAccel; Embree errors are collected by the device's error callback
+//   and thrown as std::runtime_error.
+// - Each Prototype becomes its own RTCScene built once at RTC_BUILD_QUALITY_HIGH and cached
+//   (keyed by the Prototype object; an expired or replaced one is rebuilt); Instances place it
+//   in the top-level scene (one level of instancing, as Debian's Embree allows).
+// - Per-frame meshes go straight into the top-level scene (RTC_SCENE_FLAG_DYNAMIC), with one
+//   vertex buffer per time step (rtcSetGeometryTimeStepCount) for deformation motion blur.
+//   build() rebuilds it at RTC_BUILD_QUALITY_LOW, or, when the frame has the same topology as
+//   the last one (same triangles, step counts and instanced prototypes: a deforming character),
+//   updates the vertex buffers and instance transforms and refits (RTC_BUILD_QUALITY_REFIT).
+//   Rays carry a time in [0, 1].
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/math.h"
+#include "render/scene.h"
+
+namespace liondance::render {
+
+// A mesh as the renderer keeps it: vertices already in the space of the BVH it lives in (world
+// for per-frame meshes, prototype space for prototype meshes).
+struct MeshData {
+  std::string name;
+  std::string material;
+  std::vector<std::vector<Vec3>> positions;  // [time step][vertex]
+  std::vector<std::vector<Vec3>> normals;    // empty or [time step][vertex], unit
+  std::vector<Vec2> uvs;                     // empty or per vertex
+  std::vector<uint32_t> indices;
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
+// Checks a Mesh (index range, buffer shapes) and bakes its transform into its vertices.
+// Throws std::invalid_argument naming the mesh.
+MeshData prepare_mesh(const Mesh& mesh);
+
+struct RayQuery {
+  Vec3 origin;
+  Vec3 direction;
+  float tnear = 0;
+  float tfar = INFINITY;
+  float time = 0;
+  bool coherent = false;  // camera rays
+};
+
+struct RayHit {
+  float t = 0;
+  float u = 0, v = 0;  // barycentrics of vertices 1 and 2
+  uint32_t primitive = 0;
+  int mesh = -1;      // per-frame mesh index, or the mesh index inside the instance's prototype
+  int instance = -1;  // -1 for per-frame meshes
+};
+
+class EmbreeAccel {
+ public:
+  // `device_config` is passed to rtcNewDevice (e.g. "isa=avx2" pins Embree's kernels, for
+  // results that are bit-identical across machines with different instruction sets).
+  explicit EmbreeAccel(const std::string& device_config = {});
+  ~EmbreeAccel();
+  EmbreeAccel(const EmbreeAccel&) = delete;
+  EmbreeAccel& operator=(const EmbreeAccel&) = delete;
+
+  // Makes the BVHs for `scene`: prototypes not seen before are built, the top level rebuilt.
+  void build(const Scene& scene);
+
+  bool intersect(const RayQuery& ray, RayHit* hit) const;
+  bool occluded(const RayQuery& ray) const;
+
+  // The geometry of the last build().
+  const MeshData& mesh(int instance, int mesh) const;
+  size_t frame_mesh_count() const;
+  size_t instance_count() const;
+  size_t prototype_mesh_count(int instance) const;
+  const Mat4& instance_transform(int instance) const;
+  int instance_prototype(int instance) const;
+
+  int prototype_builds() const;
+  int refits() const;  // builds that refitted the last frame's top level instead of rebuilding
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Vertex position of a mesh at `time` in [0,1]: linear between the two nearest time steps,
+// the same interpolation Embree uses.
+Vec3 interpolate_step(const std::vector<std::vector<Vec3>>& steps, uint32_t vertex, float time);
+
+}  // namespace liondance::render

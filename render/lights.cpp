@@ -1,0 +1,184 @@
+#include "render/lights.h"
+
+#include <cmath>
+
+#include "render/bsdf.h"
+
+namespace liondance::render {
+
+RGB material_emission(const Material& material, Vec2 uv) {
+  RGB e = material.emission * material.emissive_strength;
+  if (material.emissive_texture && !e.is_black())
+    e *= material.emissive_texture->colour(TextureLookup{uv, {}, {}});
+  return e;
+}
+
+SunLight SunLight::from(const Sun& sun) {
+  SunLight light;
+  const float len = length(sun.direction);
+  if (!sun.enabled || !(len > 0) || sun.irradiance.is_black()) return light;
+  const float half = 0.5f * std::clamp(sun.angular_diameter_degrees, 1e-3f, 90.0f) * kPi / 180;
+  light.enabled = true;
+  light.direction = sun.direction / len;
+  light.cos_max = std::cos(half);
+  // E = L * pi * sin^2(half) for a uniform disc seen head-on.
+  const float s = std::sin(half);
+  light.radiance = sun.irradiance / (kPi * s * s);
+  return light;
+}
+
+RGB SunLight::radiance_towards(Vec3 dir) const {
+  if (!enabled || dot(dir, direction) < cos_max) return RGB(0.0f);
+  return radiance;
+}
+
+LightSet::LightSet(const EmbreeAccel& accel, const std::vector<Material>& materials,
+                   const std::function<int(int, int)>& material_of, const SunLight& sun,
+                   const EnvironmentLight& environment)
+    : accel_(accel), materials_(materials), sun_(sun), environment_(environment) {
+  std::vector<float> power;
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+
+  // Emissive triangles: power = mean emission * area * 2 pi (two-sided Lambertian emitter).
+  const auto add_mesh = [&](int instance, int mesh) {
+    const MeshData& data = accel_.mesh(instance, mesh);
+    const int material = material_of(instance, mesh);
+    const float emission =
+        (materials_[size_t(material)].emission * materials_[size_t(material)].emissive_strength)
+            .average();
+    const bool emits = std::isfinite(emission) && emission > 0;
+    offsets_.push_back(emits ? int(lights_.size()) : -1);
+    // Scene bounds from the corners of each mesh's box at time 0 (cheap for many instances).
+    Vec3 mlo{INFINITY, INFINITY, INFINITY}, mhi{-INFINITY, -INFINITY, -INFINITY};
+    for (const Vec3& q : data.positions[0])
+      if (isfinite(q)) mlo = min(mlo, q), mhi = max(mhi, q);
+    if (mlo.x <= mhi.x)
+      for (int c = 0; c < 8; ++c) {
+        Vec3 q{c & 1 ? mhi.x : mlo.x, c & 2 ? mhi.y : mlo.y, c & 4 ? mhi.z : mlo.z};
+        if (instance >= 0) q = accel_.instance_transform(instance).point(q);
+        lo = min(lo, q), hi = max(hi, q);
+      }
+    if (!emits) return;
+    for (uint32_t t = 0; t < data.triangle_count(); ++t) {
+      Light light{Kind::kTriangle, instance, mesh, t, material};
+      Vec3 p[3];
+      Vec2 uv[3];
+      triangle_at(light, 0, p, uv);
+      const float area = 0.5f * length(cross(p[1] - p[0], p[2] - p[0]));
+      lights_.push_back(light);
+      power.push_back(std::isfinite(area) ? emission * area * 2 * kPi : 0.0f);
+    }
+  };
+  for (size_t m = 0; m < accel_.frame_mesh_count(); ++m)
+    add_mesh(-1, int(m));
+  for (size_t i = 0; i < accel_.instance_count(); ++i) {
+    instance_base_.push_back(offsets_.size());
+    for (size_t m = 0; m < accel_.prototype_mesh_count(int(i)); ++m)
+      add_mesh(int(i), int(m));
+  }
+  triangle_count_ = lights_.size();
+
+  // Distant lights: power as if they lit a disc of the scene's bounding radius.
+  const float radius = lo.x <= hi.x ? std::max(0.5f * length(hi - lo), 1e-3f) : 1.0f;
+  const float disc = kPi * radius * radius;
+  if (sun_.enabled) {
+    sun_index_ = int(lights_.size());
+    lights_.push_back({Kind::kSun});
+    power.push_back((sun_.radiance * sun_.solid_angle()).average() * disc);
+  }
+  if (environment_.active()) {
+    environment_index_ = int(lights_.size());
+    lights_.push_back({Kind::kEnvironment});
+    power.push_back(environment_.mean_radiance() * 4 * kPi * disc);
+  }
+  if (!lights_.empty()) select_ = Distribution1D(std::move(power));
+}
+
+void LightSet::triangle_at(const Light& light, float time, Vec3 p[3], Vec2 uv[3]) const {
+  const MeshData& data = accel_.mesh(light.instance, light.mesh);
+  for (int k = 0; k < 3; ++k) {
+    const uint32_t v = data.indices[3 * size_t(light.primitive) + size_t(k)];
+    p[k] = interpolate_step(data.positions, v, time);
+    if (light.instance >= 0) p[k] = accel_.instance_transform(light.instance).point(p[k]);
+    uv[k] = data.uvs.empty() ? Vec2{} : data.uvs[v];
+  }
+}
+
+bool LightSet::sample(Vec3 p, float time, float u_select, Vec2 u, LightSample* out) const {
+  if (lights_.empty()) return false;
+  float select_pdf = 0;
+  const size_t index = select_.sample_discrete(u_select, &select_pdf);
+  if (!(select_pdf > 0)) return false;
+  const Light& light = lights_[index];
+  switch (light.kind) {
+    case Kind::kSun: {
+      const Vec3 local = sample_uniform_cone(u, sun_.cos_max);
+      out->wi = normalize(Frame(sun_.direction).to_world(local));
+      out->distance = INFINITY;
+      out->radiance = sun_.radiance;
+      out->pdf = select_pdf / sun_.solid_angle();
+      return true;
+    }
+    case Kind::kEnvironment: {
+      float pdf = 0;
+      out->wi = environment_.sample(u, &pdf);
+      out->distance = INFINITY;
+      out->radiance = environment_.radiance(out->wi);
+      out->pdf = select_pdf * pdf;
+      return pdf > 0;
+    }
+    case Kind::kTriangle: {
+      // Uniform on the triangle (at the ray's time), converted to solid angle.
+      Vec3 v[3];
+      Vec2 uv[3];
+      triangle_at(light, time, v, uv);
+      const float su = std::sqrt(u.x);
+      const float b1 = 1 - su, b2 = u.y * su, b0 = 1 - b1 - b2;
+      const Vec3 q = v[0] * b0 + v[1] * b1 + v[2] * b2;
+      const Vec3 c = cross(v[1] - v[0], v[2] - v[0]);
+      const float area = 0.5f * length(c);
+      if (!(area > 0)) return false;
+      const Vec3 n = c / (2 * area);
+      const Vec3 d = q - p;
+      const float dist2 = dot(d, d);
+      if (!(dist2 > 0)) return false;
+      const float dist = std::sqrt(dist2);
+      out->wi = d / dist;
+      const float cos_light = std::abs(dot(n, out->wi));
+      if (!(cos_light > 0)) return false;
+      out->distance = dist;
+      const Vec2 tuv{uv[0].x * b0 + uv[1].x * b1 + uv[2].x * b2,
+                     uv[0].y * b0 + uv[1].y * b1 + uv[2].y * b2};
+      out->radiance = material_emission(materials_[size_t(light.material)], tuv);
+      out->pdf = select_pdf * dist2 / (cos_light * area);
+      return std::isfinite(out->pdf);
+    }
+  }
+  return false;
+}
+
+int LightSet::triangle_light(int instance, int mesh, uint32_t primitive) const {
+  const size_t key = instance < 0 ? size_t(mesh) : instance_base_[size_t(instance)] + size_t(mesh);
+  const int offset = offsets_[key];
+  return offset < 0 ? -1 : offset + int(primitive);
+}
+
+float LightSet::triangle_pdf(int light, Vec3 p, Vec3 q, Vec3 n, float area) const {
+  const Vec3 d = q - p;
+  const float dist2 = dot(d, d);
+  const float cos_light = std::abs(dot(n, d)) / std::sqrt(dist2);
+  if (!(cos_light > 0) || !(area > 0)) return 0;
+  return select_.discrete_probability(size_t(light)) * dist2 / (cos_light * area);
+}
+
+float LightSet::sun_pdf() const {
+  if (sun_index_ < 0) return 0;
+  return select_.discrete_probability(size_t(sun_index_)) / sun_.solid_angle();
+}
+
+float LightSet::environment_pdf(Vec3 dir) const {
+  if (environment_index_ < 0) return 0;
+  return select_.discrete_probability(size_t(environment_index_)) * environment_.pdf(dir);
+}
+
+}  // namespace liondance::render

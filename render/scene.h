@@ -1,0 +1,161 @@
+#pragma once
+// The renderer's scene API: what the shot pipeline (and the glTF loader) hand the path tracer
+// for one frame. Plain value types; nothing here knows about Embree or threads.
+//
+// Conventions: world space is right-handed, Y-up, metres (glTF). Colours are linear RGB in the
+// scene's working space. Time: every mesh's time steps are spread evenly over the normalised
+// frame interval [0, 1]; the camera's shutter opens and closes inside it (docs/render.md).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/math.h"
+#include "render/texture.h"
+
+namespace liondance::render {
+
+// glTF metallic-roughness with KHR_materials_emissive_strength, KHR_materials_sheen and the
+// specular factor of KHR_materials_specular. Textures are optional; a texture's value multiplies
+// its factor, as in glTF.
+struct Material {
+  std::string name;
+  RGB base_colour{0.8f};
+  float metallic = 0.0f;
+  float roughness = 0.5f;  // perceptual; the GGX alpha is roughness^2
+  // Scales the dielectric specular layer (KHR_materials_specular's specularFactor): 0 makes a
+  // pure Lambert material, 1 is glTF's default F0 = 0.04 (IOR 1.5).
+  float specular = 1.0f;
+  RGB emission{0.0f};  // glTF emissiveFactor
+  float emissive_strength = 1.0f;
+  RGB sheen_colour{0.0f};  // KHR_materials_sheen: black means no sheen
+  float sheen_roughness = 0.0f;
+  // Base colour (RGB), metallic-roughness (G = roughness, B = metallic, as glTF), tangent-space
+  // normal map (RGB in [0,1], scaled by normal_scale) and emissive colour.
+  std::shared_ptr<const TextureSampler> base_colour_texture;
+  std::shared_ptr<const TextureSampler> metallic_roughness_texture;
+  std::shared_ptr<const TextureSampler> normal_texture;
+  float normal_scale = 1.0f;
+  std::shared_ptr<const TextureSampler> emissive_texture;
+};
+
+// A triangle mesh. positions[s] holds every vertex at time step s (one step: static; several:
+// deformation motion blur, steps evenly spread over the frame interval [0, 1]). normals, when
+// present, has the same shape; uvs is per vertex, shared by all steps. Surfaces are two-sided:
+// shading uses the side the ray arrives from, and emission leaves both sides.
+struct Mesh {
+  std::string name;
+  std::string material;  // a Material::name in Scene::materials; empty = a default grey
+  std::vector<std::vector<Vec3>> positions;
+  std::vector<std::vector<Vec3>> normals;
+  std::vector<Vec2> uvs;
+  std::vector<uint32_t> indices;  // 3 per triangle
+  Mat4 transform;                 // object to world (for a Prototype's mesh: to prototype space)
+};
+
+// Static geometry that is placed many times (the ground, the piles). A Renderer builds each
+// Prototype's BVH once, at high quality, and reuses it for every frame for as long as the same
+// shared_ptr is handed in. Its meshes should have one time step.
+struct Prototype {
+  std::string name;
+  std::vector<Mesh> meshes;
+};
+
+struct Instance {
+  int prototype = 0;  // index into Scene::prototypes
+  Mat4 transform;     // prototype to world
+};
+
+// A distant light with an angular diameter (the sun's is about 0.53 degrees), sampled as a cone.
+// `irradiance` is what it delivers to a surface facing it, so its radiance is
+// irradiance / (pi * sin^2(angular_diameter / 2)).
+struct Sun {
+  bool enabled = false;
+  Vec3 direction{0, 1, 0};  // towards the sun; need not be normalised
+  RGB irradiance{0.0f};
+  float angular_diameter_degrees = 0.53f;
+};
+
+// What rays that leave the scene see. Directions map to the lat-long image by
+// u = 0.5 + atan2(d.x, -d.z) / (2 pi), v = acos(d.y) / pi (v = 0 is straight up, u = 0.5 is -Z),
+// after the inverse of `rotation` is applied to d.
+struct Environment {
+  enum class Type { kNone, kUniform, kSky, kImage };
+  Type type = Type::kNone;
+  RGB colour{0.0f};  // kUniform: the radiance
+  float intensity = 1.0f;
+  // kSky, a gradient sky (docs/render.md): zenith colour straight up, horizon colour at the
+  // horizon, blended by (d.y)^(1/sky_exponent); ground colour below the horizon; plus a
+  // circumsolar glow of sky_glow * exp(-(1 - cos angle to the sun) / sky_glow_width) around
+  // the Sun's direction when the sun is enabled.
+  RGB sky_zenith{0.10f, 0.25f, 0.60f};
+  RGB sky_horizon{0.60f, 0.70f, 0.85f};
+  RGB sky_ground{0.20f, 0.18f, 0.15f};
+  float sky_exponent = 2.0f;
+  RGB sky_glow{0.0f};
+  float sky_glow_width = 0.02f;
+  // kImage: an HDR lat-long map, `image_width` x `image_height` RGB float pixels, row-major
+  // from the top row (v = 0); importance-sampled.
+  int image_width = 0;
+  int image_height = 0;
+  std::vector<float> image_rgb;
+  Mat4 rotation;  // environment to world
+};
+
+// A perspective camera looking down its local -Z with +Y up (glTF). The vertical field of view
+// comes from focal_length_mm and sensor_height_mm when focal_length_mm > 0, else from
+// vertical_fov_degrees. f_stop > 0 turns on a thin lens (aperture diameter = focal length /
+// f-stop) focused at focus_distance; 0 is a pinhole. Rays get times uniformly in
+// [shutter_open, shutter_close], a sub-interval of the frame interval [0, 1].
+struct Camera {
+  Mat4 camera_to_world;
+  float vertical_fov_degrees = 40.0f;
+  float focal_length_mm = 0.0f;
+  float sensor_height_mm = 24.0f;
+  float f_stop = 0.0f;
+  float focus_distance = 10.0f;
+  float shutter_open = 0.0f;
+  float shutter_close = 0.0f;
+};
+
+struct Scene {
+  std::vector<Mesh> meshes;  // per-frame (possibly deforming) geometry, in world space
+  std::vector<std::shared_ptr<const Prototype>> prototypes;
+  std::vector<Instance> instances;
+  std::vector<Material> materials;
+  Sun sun;
+  Environment environment;
+  Camera camera;
+};
+
+enum class FilterType { kBox, kGaussian, kBlackmanHarris };
+
+// The pixel filter, applied by filter importance sampling: `width` is the full support in
+// pixels (Blackman-Harris 1.5 px is Cycles' default; a Gaussian's sigma is width / 6).
+struct PixelFilter {
+  FilterType type = FilterType::kBlackmanHarris;
+  float width = 1.5f;
+};
+
+struct RenderSettings {
+  int width = 640;
+  int height = 360;
+  int spp = 16;
+  // Scattering events per path: 0 shows emitters (and the environment) seen directly, 1 is
+  // direct lighting. The diffuse (Lambert, sheen) and glossy (GGX) limits count continuations.
+  int max_bounces = 8;
+  int max_diffuse_bounces = 8;
+  int max_glossy_bounces = 8;
+  int russian_roulette_depth = 3;  // first bounce at which paths may be terminated
+  uint32_t seed = 0;
+  int frame = 0;
+  int threads = 0;  // 0: all hardware threads
+  int tile_size = 16;
+  PixelFilter filter;
+  bool transparent_background = false;  // true: rays from the camera that miss give alpha 0
+  // Light sampling with MIS (true) or BSDF sampling alone (false: for tests and comparisons).
+  bool next_event_estimation = true;
+};
+
+}  // namespace liondance::render

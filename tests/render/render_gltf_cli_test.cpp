@@ -1,0 +1,163 @@
+// `liondance render-gltf` end to end: a tiny .glb rendered to an EXR that oiiotool reads, and
+// bad input (missing file, corrupt glTF, missing texture, unknown required extension) answered
+// with exit code 2 and a message naming the file.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/exr_output.h"
+#include "tests/render/gltf_test_scene.h"
+
+namespace liondance::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// fork + execvp (no shell), stdout and stderr captured through files in `dir`.
+Result run(const fs::path& dir, const std::vector<std::string>& args) {
+  const fs::path out = dir / ".stdout", err = dir / ".stderr";
+  pid_t pid = fork();
+  if (pid == 0) {
+    int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    std::vector<char*> argv;
+    for (const std::string& a : args)
+      argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+class RenderGltfCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "render_gltf_cli_XXXXXX").string();
+    ASSERT_TRUE(mkdtemp(pattern.data()));
+    dir_ = pattern;
+    setenv("LIONDANCE_TEXTURE_CACHE", (dir_ / "cache").c_str(), 1);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result render(const fs::path& scene, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{LIONDANCE_BINARY,
+                                  "render-gltf",
+                                  scene.string(),
+                                  "-o",
+                                  (dir_ / "out.exr").string(),
+                                  "--width",
+                                  "32",
+                                  "--height",
+                                  "32",
+                                  "--spp",
+                                  "4",
+                                  "--threads",
+                                  "2",
+                                  "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(dir_, args);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(RenderGltfCli, RendersAnExrThatOiiotoolReads) {
+  fs::path scene = dir_ / "quad.glb";
+  ASSERT_TRUE(testing::write_glb(testing::quad_scene(dir_ / "white.png"), scene));
+  Result r = render(
+      scene, {"--half", "--compression", "piz", "--preview", (dir_ / "preview.png").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(dir_ / "out.exr"));
+  EXPECT_TRUE(fs::exists(dir_ / "preview.png"));
+
+  Result info = run(dir_, {"oiiotool", "--info", "-v", (dir_ / "out.exr").string()});
+  ASSERT_EQ(info.code, 0) << info.err;
+  for (const char* needle : {"openexr", "albedo.R", "N.X", "P.X", "samples.Y", "variance.R",
+                             "chromaticities", "ACEScg", "piz", "worldToCamera", "worldToNDC"})
+    EXPECT_NE(info.out.find(needle), std::string::npos) << needle << " in\n" << info.out;
+
+  // The quad in front of the camera is lit: the centre pixel's beauty is red and bright
+  ExrImage image = read_exr(dir_ / "out.exr");
+  EXPECT_EQ(image.width, 32);
+  EXPECT_EQ(image.height, 32);
+  const ExrChannel* red = image.channel("R");
+  const ExrChannel* blue = image.channel("B");
+  ASSERT_TRUE(red && blue);
+  EXPECT_EQ(red->type, PixelType::kHalf);
+  EXPECT_EQ(image.channel("Z")->type, PixelType::kFloat);
+  size_t centre = 16 * 32 + 16;
+  EXPECT_GT(red->pixels[centre], 0.05f);
+  EXPECT_GT(red->pixels[centre], 2 * blue->pixels[centre]);
+  EXPECT_EQ(image.number_attribute("liondance:samplesPerPixel"), 4.0);
+}
+
+TEST_F(RenderGltfCli, BadInputExitsTwoNamingTheFile) {
+  auto expect_bad = [&](const fs::path& scene, const std::string& named) {
+    Result r = render(scene);
+    EXPECT_EQ(r.code, 2) << scene << "\n" << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out.exr"));
+  };
+  expect_bad(dir_ / "absent.glb", (dir_ / "absent.glb").string());
+
+  fs::path corrupt = dir_ / "corrupt.glb";
+  testing::write_text(corrupt, "glTF not really");
+  expect_bad(corrupt, corrupt.string());
+
+  nlohmann::json j = testing::gltf_json(testing::quad_scene(dir_ / "white.png"));
+  j["images"][0] = {{"uri", "missing.png"}};
+  fs::path missing = dir_ / "missing_texture.gltf";
+  testing::write_text(missing, j.dump());
+  expect_bad(missing, (dir_ / "missing.png").string());
+
+  j = testing::gltf_json(testing::quad_scene(dir_ / "white.png"));
+  j["extensionsRequired"] = {"EXT_unknown_thing"};
+  fs::path extension = dir_ / "extension.gltf";
+  testing::write_text(extension, j.dump());
+  expect_bad(extension, extension.string());
+
+  // Bad options are bad input too
+  fs::path scene = dir_ / "quad.glb";
+  ASSERT_TRUE(testing::write_glb(testing::quad_scene(dir_ / "white.png"), scene));
+  EXPECT_EQ(render(scene, {"--compression", "lzma"}).code, 2);
+  EXPECT_EQ(render(scene, {"--spp", "0"}).code, 2);
+  EXPECT_EQ(render(scene, {"--width", "-3"}).code, 2);
+  EXPECT_EQ(render(scene, {"--preview", (dir_ / "preview.nosuchformat").string()}).code, 2);
+  Result no_dir = run(dir_, {LIONDANCE_BINARY, "render-gltf", scene.string(), "-o",
+                             (dir_ / "absent" / "out.exr").string()});
+  EXPECT_EQ(no_dir.code, 2);
+  EXPECT_NE(no_dir.err.find((dir_ / "absent" / "out.exr").string()), std::string::npos);
+  EXPECT_EQ(render(scene, {"--ocio", (dir_ / "nope.ocio").string()}).code, 2);
+}
+
+}  // namespace
+}  // namespace liondance::render
