@@ -19,6 +19,7 @@
 #include "cli/commands.h"
 #include "cli/number_arg.h"
 #include "render/colour.h"
+#include "render/environment_map.h"
 #include "render/exr_output.h"
 #include "render/film_output.h"
 #include "render/gltf_scene.h"
@@ -46,6 +47,10 @@ struct RenderGltfArgs {
   bool half = false;
   std::string compression = "zip";
   bool quiet = false;
+  std::string environment;
+  std::string environment_space;
+  double environment_intensity = 1.0;
+  double environment_rotation = 0.0;
 };
 
 int bad_input(const std::string& message) {
@@ -122,6 +127,17 @@ int run_render_gltf(const RenderGltfArgs& args) {
     render::OiioTextures textures(colour);
     render::GltfScene gltf = render::load_gltf(args.scene, colour, textures,
                                                float(settings.width) / float(settings.height));
+    if (!args.environment.empty()) {
+      // An HDR lat-long map lights the scene instead of whatever the glTF implied.
+      render::EnvironmentMapOptions env;
+      env.colour_space = args.environment_space;
+      env.intensity = float(args.environment_intensity);
+      env.rotation_degrees = float(args.environment_rotation);
+      gltf.scene.environment = render::load_environment_map(args.environment, colour, env);
+      std::erase_if(gltf.warnings, [](const std::string& w) {
+        return w.find("uniform white environment") != std::string::npos;
+      });
+    }
     for (const std::string& w : gltf.warnings)
       std::cerr << "liondance render-gltf: warning: " << args.scene << ": " << w << "\n";
 
@@ -186,6 +202,15 @@ Runner add_render_gltf_command(CLI::App& app) {
   cmd->add_option("--compression", args->compression,
                   "EXR compression: zip (default), piz, dwaa, none");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress output");
+  cmd->add_option("--environment", args->environment,
+                  "HDR lat-long environment image (EXR/HDR), importance-sampled");
+  cmd->add_option("--environment-space", args->environment_space,
+                  "Its colour space (default: the file's tag, else linear Rec.709)");
+  cmd->add_option("--environment-intensity", args->environment_intensity,
+                  "Multiplies the environment (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--environment-rotation", args->environment_rotation,
+                  "Turns the environment about the up axis, degrees (default 0)");
   return [args] { return run_render_gltf(*args); };
 }
 

@@ -3,6 +3,7 @@ add_library(liondance_render
   library_versions.cpp
   # Output side (colour management, EXR, previews): docs/colour-and-output.md
   colour.cpp
+  environment_map.cpp
   exr_output.cpp
   film_output.cpp
   gltf_scene.cpp

@@ -1,5 +1,5 @@
 liondance_test(render_test SOURCES library_versions_test.cpp
-  colour_test.cpp exr_output_test.cpp gltf_scene_test.cpp oiio_texture_test.cpp preview_test.cpp
+  colour_test.cpp environment_map_test.cpp exr_output_test.cpp gltf_scene_test.cpp oiio_texture_test.cpp preview_test.cpp
   render_gltf_cli_test.cpp
   # Light transport (docs/render.md)
   bsdf_test.cpp camera_test.cpp distribution_test.cpp filter_test.cpp integrator_test.cpp

@@ -1,0 +1,27 @@
+#pragma once
+// An HDR lat-long environment image (EXR, HDR, any float format OpenImageIO reads) as the
+// renderer's Environment, converted into the working space.
+
+#include <filesystem>
+#include <string>
+
+#include "render/colour.h"
+#include "render/scene.h"
+
+namespace liondance::render {
+
+struct EnvironmentMapOptions {
+  // The image's colour space; empty: the file's own tag (oiio:ColorSpace, e.g. from an EXR's
+  // colour-space attribute) when the config knows it, else linear Rec.709, what HDRI sites and
+  // Blender write.
+  std::string colour_space;
+  float intensity = 1.0f;
+  float rotation_degrees = 0.0f;  // about the world's up axis (+Y), counter-clockwise from above
+};
+
+// Throws std::invalid_argument naming the file when it is missing, unreadable, not 2:1-ish
+// lat-long (width >= height required) or holds non-finite pixels.
+Environment load_environment_map(const std::filesystem::path& file, const ColourConfig& colour,
+                                 const EnvironmentMapOptions& options = {});
+
+}  // namespace liondance::render

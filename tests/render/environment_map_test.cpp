@@ -1,0 +1,123 @@
+// HDR lat-long environment maps: read through OpenImageIO, converted into the working space,
+// and what a camera ray that escapes sees.
+
+#include "render/environment_map.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/renderer.h"
+
+namespace liondance::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kConfig = fs::path(LIONDANCE_SOURCE_DIR) / "render" / "ocio" / "config.ocio";
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "envmap_test_XXXXXX").string();
+    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
+    path = pattern;
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+// A width x height float EXR filled with one RGB value, tagged with `space` when not empty.
+fs::path write_map(const fs::path& file, int width, int height, std::array<float, 3> rgb,
+                   const std::string& space = "") {
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);
+  if (!space.empty()) spec.attribute("oiio:ColorSpace", space);
+  std::vector<float> pixels;
+  for (int i = 0; i < width * height; ++i)
+    pixels.insert(pixels.end(), rgb.begin(), rgb.end());
+  auto out = OIIO::ImageOutput::create(file.string());
+  EXPECT_TRUE(out && out->open(file.string(), spec));
+  EXPECT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+  out->close();
+  return file;
+}
+
+TEST(EnvironmentMap, UntaggedMapsAreLinearRec709ConvertedIntoACEScg) {
+  TempDir dir;
+  const ColourConfig colour = ColourConfig::load(kConfig);
+  const Environment env =
+      load_environment_map(write_map(dir.path / "red.exr", 16, 8, {1, 0, 0}), colour);
+  ASSERT_EQ(env.type, Environment::Type::kImage);
+  ASSERT_EQ(env.image_width, 16);
+  ASSERT_EQ(env.image_height, 8);
+  ASSERT_EQ(env.image_rgb.size(), 16u * 8u * 3u);
+  // Rec.709 red in ACEScg (Bradford D65 -> ACES white).
+  EXPECT_NEAR(env.image_rgb[0], 0.6131, 1e-3);
+  EXPECT_NEAR(env.image_rgb[1], 0.0702, 1e-3);
+  EXPECT_NEAR(env.image_rgb[2], 0.0206, 1e-3);
+}
+
+TEST(EnvironmentMap, AnExplicitSpaceWinsAndTheWorkingSpaceIsLeftAlone) {
+  TempDir dir;
+  const ColourConfig colour = ColourConfig::load(kConfig);
+  EnvironmentMapOptions options;
+  options.colour_space = colour.working_space();
+  options.intensity = 2.5f;
+  const Environment env = load_environment_map(
+      write_map(dir.path / "grey.exr", 8, 4, {0.25f, 0.5f, 0.75f}), colour, options);
+  EXPECT_FLOAT_EQ(env.image_rgb[0], 0.25f);
+  EXPECT_FLOAT_EQ(env.image_rgb[1], 0.5f);
+  EXPECT_FLOAT_EQ(env.image_rgb[2], 0.75f);
+  EXPECT_FLOAT_EQ(env.intensity, 2.5f);
+}
+
+TEST(EnvironmentMap, EscapingCameraRaysSeeTheMapTimesItsIntensity) {
+  TempDir dir;
+  const ColourConfig colour = ColourConfig::load(kConfig);
+  EnvironmentMapOptions options;
+  options.colour_space = colour.working_space();
+  options.intensity = 2.0f;
+  Scene scene;
+  scene.environment = load_environment_map(
+      write_map(dir.path / "sky.exr", 32, 16, {0.2f, 0.3f, 0.4f}), colour, options);
+  RenderSettings settings;
+  settings.width = 8;
+  settings.height = 8;
+  settings.spp = 2;
+  settings.threads = 1;
+  const RenderResult result = render(scene, settings);
+  const FilmLayer& beauty = result.film.layer("beauty");
+  for (int i = 0; i < 64; ++i) {
+    EXPECT_NEAR(beauty.pixels[size_t(i) * 4 + 0], 0.4f, 1e-5f);
+    EXPECT_NEAR(beauty.pixels[size_t(i) * 4 + 1], 0.6f, 1e-5f);
+    EXPECT_NEAR(beauty.pixels[size_t(i) * 4 + 2], 0.8f, 1e-5f);
+  }
+}
+
+TEST(EnvironmentMap, BadFilesNameTheFile) {
+  TempDir dir;
+  const ColourConfig colour = ColourConfig::load(kConfig);
+  try {
+    load_environment_map(dir.path / "missing.exr", colour);
+    FAIL() << "a missing map must throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.exr"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_environment_map(write_map(dir.path / "tall.exr", 4, 8, {1, 1, 1}), colour),
+               std::invalid_argument);
+  EXPECT_THROW(load_environment_map(write_map(dir.path / "nan.exr", 8, 4, {NAN, 0, 0}), colour),
+               std::invalid_argument);
+  EnvironmentMapOptions options;
+  options.colour_space = "No Such Space";
+  EXPECT_THROW(
+      load_environment_map(write_map(dir.path / "ok.exr", 8, 4, {1, 1, 1}), colour, options),
+      std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liondance::render
