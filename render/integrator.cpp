@@ -201,7 +201,7 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
       if (bounce == 0 || !nee || s.light < 0) {
         out.radiance += beta * emitted;
       } else {
-        const float light_pdf = lights.triangle_pdf(s.light, prev_p, s.p, s.ng, s.area);
+        const float light_pdf = lights.triangle_pdf(s.light, prev_p, s.p, s.ng, s.area, ray.time);
         out.radiance += beta * emitted * power_heuristic(prev_pdf, light_pdf);
       }
     }
@@ -220,8 +220,11 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
 
     // Next-event estimation: one light sample, MIS-weighted against BSDF sampling
     if (nee) {
-      const float u_select = sampler.get1d();
-      const Vec2 u_light = sampler.get2d();
+      // One 4D point: the light's choice stratified jointly with the point on it (dims 0-1
+      // of a Sobol point are a (0,2)-sequence, dim 2 picks the light), as Cycles does.
+      const Sample4 l = sampler.get4d();
+      const float u_select = l.v[2];
+      const Vec2 u_light{l.v[0], l.v[1]};
       LightSample ls;
       if (lights.sample(origin, ray.time, u_select, u_light, &ls) && !ls.radiance.is_black() &&
           dot(ls.wi, s.ng) > 0) {
@@ -239,8 +242,9 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
     }
 
     // Sample the BSDF for the next direction
-    const float u_lobe = sampler.get1d();
-    const Vec2 u_dir = sampler.get2d();
+    const Sample4 b = sampler.get4d();
+    const float u_lobe = b.v[2];
+    const Vec2 u_dir{b.v[0], b.v[1]};
     BsdfSample bs;
     if (!bsdf.sample(wo, u_lobe, u_dir, &bs)) break;
     const Vec3 wi_world = shading.to_world(bs.wi);
@@ -255,7 +259,7 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
     // Russian roulette
     if (bounce + 1 >= settings.russian_roulette_depth) {
       const float q = std::min(0.95f, beta.max_component());
-      const float u_rr = sampler.get1d();
+      const float u_rr = b.v[3];
       if (!(u_rr < q)) break;
       beta = beta / q;
     }

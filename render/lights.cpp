@@ -1,5 +1,6 @@
 #include "render/lights.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/bsdf.h"
@@ -12,6 +13,79 @@ RGB material_emission(const Material& material, Vec2 uv) {
     e *= material.emissive_texture->colour(TextureLookup{uv, {}, {}});
   return e;
 }
+
+namespace {
+
+// Spherical triangles (Arvo 1995, "Stratified sampling of spherical triangles"), in double:
+// the unit directions from the shading point to a triangle light's vertices. Sampling by solid
+// angle instead of area removes the 1/r^2 cos variation over lights that are large or near.
+struct DVec3 {
+  double x, y, z;
+};
+DVec3 dv(Vec3 v) {
+  return {v.x, v.y, v.z};
+}
+DVec3 operator-(DVec3 a, DVec3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+DVec3 operator+(DVec3 a, DVec3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+DVec3 operator*(double s, DVec3 a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+double ddot(DVec3 a, DVec3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+DVec3 dcross(DVec3 a, DVec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+DVec3 dnormalize(DVec3 a) {
+  return (1.0 / std::sqrt(ddot(a, a))) * a;
+}
+
+// Below this solid angle (sr) a triangle is sampled by area: the spherical formulas lose
+// precision and the 1/r^2 cos factor is nearly constant over it anyway.
+constexpr double kMinSphericalSolidAngle = 1e-4;
+
+struct SphericalTriangle {
+  DVec3 a, b, c;  // unit directions to the vertices
+  double solid_angle = 0;
+  bool usable = false;  // sample by solid angle
+
+  SphericalTriangle(Vec3 p, const Vec3 v[3]) {
+    const DVec3 pa = dv(v[0]) - dv(p), pb = dv(v[1]) - dv(p), pc = dv(v[2]) - dv(p);
+    const double la = std::sqrt(ddot(pa, pa)), lb = std::sqrt(ddot(pb, pb)),
+                 lc = std::sqrt(ddot(pc, pc));
+    if (!(la > 0 && lb > 0 && lc > 0)) return;
+    a = (1 / la) * pa, b = (1 / lb) * pb, c = (1 / lc) * pc;
+    // Van Oosterom & Strackee: tan(omega / 2) = |a.(b x c)| / (1 + a.b + b.c + c.a).
+    const double triple = std::abs(ddot(a, dcross(b, c)));
+    solid_angle = 2 * std::atan2(triple, 1 + ddot(a, b) + ddot(b, c) + ddot(c, a));
+    usable = std::isfinite(solid_angle) && solid_angle > kMinSphericalSolidAngle;
+  }
+
+  // Arvo's map from [0,1)^2 to a direction inside, uniform in solid angle.
+  DVec3 sample(Vec2 u) const {
+    auto tangent = [](DVec3 from, DVec3 to) { return dnormalize(to - ddot(to, from) * from); };
+    auto angle = [](DVec3 t1, DVec3 t2) { return std::acos(std::clamp(ddot(t1, t2), -1.0, 1.0)); };
+    const double alpha = angle(tangent(a, b), tangent(a, c));
+    const double beta = angle(tangent(b, c), tangent(b, a));
+    const double gamma = angle(tangent(c, a), tangent(c, b));
+    const double area = alpha + beta + gamma - 3.14159265358979323846;
+    const double area_hat = double(u.x) * area;
+    const double s = std::sin(area_hat - alpha), t = std::cos(area_hat - alpha);
+    const double ca = std::cos(alpha), sa = std::sin(alpha);
+    const double uu = t - ca, vv = s + sa * ddot(a, b);
+    double q = ((vv * t - uu * s) * ca - vv) / ((vv * s + uu * t) * sa);
+    q = std::clamp(q, -1.0, 1.0);
+    const DVec3 c_hat = q * a + std::sqrt(std::max(0.0, 1 - q * q)) * tangent(a, c);
+    const double z = 1 - double(u.y) * (1 - ddot(c_hat, b));
+    return z * b + std::sqrt(std::max(0.0, 1 - z * z)) * tangent(b, c_hat);
+  }
+};
+
+}  // namespace
 
 SunLight SunLight::from(const Sun& sun) {
   SunLight light;
@@ -128,30 +202,52 @@ bool LightSet::sample(Vec3 p, float time, float u_select, Vec2 u, LightSample* o
       return pdf > 0;
     }
     case Kind::kTriangle: {
-      // Uniform on the triangle (at the ray's time), converted to solid angle.
       Vec3 v[3];
       Vec2 uv[3];
       triangle_at(light, time, v, uv);
-      const float su = std::sqrt(u.x);
-      const float b1 = 1 - su, b2 = u.y * su, b0 = 1 - b1 - b2;
-      const Vec3 q = v[0] * b0 + v[1] * b1 + v[2] * b2;
       const Vec3 c = cross(v[1] - v[0], v[2] - v[0]);
       const float area = 0.5f * length(c);
       if (!(area > 0)) return false;
       const Vec3 n = c / (2 * area);
-      const Vec3 d = q - p;
-      const float dist2 = dot(d, d);
-      if (!(dist2 > 0)) return false;
-      const float dist = std::sqrt(dist2);
-      out->wi = d / dist;
-      const float cos_light = std::abs(dot(n, out->wi));
-      if (!(cos_light > 0)) return false;
-      out->distance = dist;
+      const SphericalTriangle sphere(p, v);
+      float b0, b1, b2;
+      if (sphere.usable) {
+        // Uniform in solid angle, then the point where that direction meets the plane.
+        const DVec3 w = sphere.sample(u);
+        const double denom = ddot(w, dv(n));
+        const double tt = ddot(dv(v[0]) - dv(p), dv(n)) / denom;
+        if (!(tt > 0) || !std::isfinite(tt)) return false;
+        const DVec3 q = dv(p) + tt * w;
+        // Barycentrics of q for the emission's uv.
+        const DVec3 e1 = dv(v[1]) - dv(v[0]), e2 = dv(v[2]) - dv(v[0]), r = q - dv(v[0]);
+        const double d11 = ddot(e1, e1), d12 = ddot(e1, e2), d22 = ddot(e2, e2);
+        const double r1 = ddot(r, e1), r2 = ddot(r, e2), det = d11 * d22 - d12 * d12;
+        b1 = float(std::clamp((d22 * r1 - d12 * r2) / det, 0.0, 1.0));
+        b2 = float(std::clamp((d11 * r2 - d12 * r1) / det, 0.0, 1.0 - double(b1)));
+        b0 = 1 - b1 - b2;
+        out->wi = normalize(Vec3{float(w.x), float(w.y), float(w.z)});
+        out->distance = float(tt);
+        out->pdf = select_pdf / float(sphere.solid_angle);
+      } else {
+        // Uniform on the triangle (at the ray's time), converted to solid angle.
+        const float su = std::sqrt(u.x);
+        b1 = 1 - su, b2 = u.y * su, b0 = 1 - b1 - b2;
+        const Vec3 q = v[0] * b0 + v[1] * b1 + v[2] * b2;
+        const Vec3 d = q - p;
+        const float dist2 = dot(d, d);
+        if (!(dist2 > 0)) return false;
+        const float dist = std::sqrt(dist2);
+        out->wi = d / dist;
+        const float cos_light = std::abs(dot(n, out->wi));
+        if (!(cos_light > 0)) return false;
+        out->distance = dist;
+        out->pdf = select_pdf * dist2 / (cos_light * area);
+      }
+      if (!(std::abs(dot(n, out->wi)) > 0)) return false;
       const Vec2 tuv{uv[0].x * b0 + uv[1].x * b1 + uv[2].x * b2,
                      uv[0].y * b0 + uv[1].y * b1 + uv[2].y * b2};
       out->radiance = material_emission(materials_[size_t(light.material)], tuv);
-      out->pdf = select_pdf * dist2 / (cos_light * area);
-      return std::isfinite(out->pdf);
+      return std::isfinite(out->pdf) && out->pdf > 0;
     }
   }
   return false;
@@ -163,12 +259,19 @@ int LightSet::triangle_light(int instance, int mesh, uint32_t primitive) const {
   return offset < 0 ? -1 : offset + int(primitive);
 }
 
-float LightSet::triangle_pdf(int light, Vec3 p, Vec3 q, Vec3 n, float area) const {
+float LightSet::triangle_pdf(int light, Vec3 p, Vec3 q, Vec3 n, float area, float time) const {
+  // The same choice as sample(): by solid angle when the triangle is big enough from p.
+  Vec3 v[3];
+  Vec2 uv[3];
+  triangle_at(lights_[size_t(light)], time, v, uv);
+  const SphericalTriangle sphere(p, v);
+  const float select = select_.discrete_probability(size_t(light));
+  if (sphere.usable) return select / float(sphere.solid_angle);
   const Vec3 d = q - p;
   const float dist2 = dot(d, d);
   const float cos_light = std::abs(dot(n, d)) / std::sqrt(dist2);
   if (!(cos_light > 0) || !(area > 0)) return 0;
-  return select_.discrete_probability(size_t(light)) * dist2 / (cos_light * area);
+  return select * dist2 / (cos_light * area);
 }
 
 float LightSet::sun_pdf() const {

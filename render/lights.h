@@ -52,8 +52,10 @@ class LightSet {
   // Index of the light of triangle `primitive` of (instance, mesh), or -1 when it does not emit.
   int triangle_light(int instance, int mesh, uint32_t primitive) const;
   // Solid-angle density (selection included) of sampling the point `q` with geometric normal
-  // `n` of triangle light `light` (area `area`) from p.
-  float triangle_pdf(int light, Vec3 p, Vec3 q, Vec3 n, float area) const;
+  // `n` of triangle light `light` (area `area`) from p at `time`. Triangles that subtend more
+  // than 1e-4 sr are sampled uniformly in solid angle (Arvo's spherical triangles), smaller ones
+  // uniformly in area.
+  float triangle_pdf(int light, Vec3 p, Vec3 q, Vec3 n, float area, float time) const;
   float sun_pdf() const;  // inside the cone; selection included
   float environment_pdf(Vec3 dir) const;
 

@@ -132,10 +132,12 @@ struct Scene {
 enum class FilterType { kBox, kGaussian, kBlackmanHarris };
 
 // The pixel filter, applied by filter importance sampling: `width` is the full support in
-// pixels (Blackman-Harris 1.5 px is Cycles' default; a Gaussian's sigma is width / 6).
+// pixels (a Gaussian's sigma is width / 6). The default, Blackman-Harris over 3 px, is what
+// Cycles' default "Blackman-Harris, filter_width 1.5 px" renders: Cycles doubles that width
+// for this filter (scene/film.cpp, filter_table), so its window spans +-1.5 px.
 struct PixelFilter {
   FilterType type = FilterType::kBlackmanHarris;
-  float width = 1.5f;
+  float width = 3.0f;
 };
 
 struct RenderSettings {

@@ -5,7 +5,7 @@
 
 Unbiased settings to match ours: no denoising, no adaptive sampling, no light-tree tricks, no
 clamping, no filter glossy, no caustics switches; Blackman-Harris 1.5 px (Cycles' default pixel
-filter, the one liondance is told to use too). The EXR is scene-linear in Blender's working space
+filter; Cycles doubles this filter's width, so its window spans 3 px, liondance's default). The EXR is scene-linear in Blender's working space
 (linear Rec.709), float, no view transform. Prints one line: `cycles_render_seconds <s>`.
 """
 import argparse
