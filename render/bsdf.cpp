@@ -237,6 +237,7 @@ Bsdf::Bsdf(const BsdfParams& p) {
   f90_ = dielectric_f90_ + (1 - dielectric_f90_) * metallic;
   const float roughness = std::clamp(p.roughness, 0.0f, 1.0f);
   alpha_ = std::max(roughness * roughness, kMinAlpha);
+  specular_ = f0_.max_component() > 0 || f90_ > 0;
   sheen_colour_ = p.sheen_colour;
   sheen_max_ = std::max(0.0f, sheen_colour_.max_component());
   const float sr = std::clamp(p.sheen_roughness, 0.0f, 1.0f);
@@ -245,6 +246,7 @@ Bsdf::Bsdf(const BsdfParams& p) {
 
 RGB Bsdf::eval(Vec3 wo, Vec3 wi) const {
   if (wo.z <= 0 || wi.z <= 0) return RGB(0.0f);
+  if (!specular_ && sheen_max_ <= 0) return diffuse_colour_ * kInvPi;  // Lambert alone
   // Base layer: GGX with Schlick Fresnel, plus Lambert scaled by what the dielectric
   // specular layer does not reflect (so the two never add up to more than 1).
   const Vec3 h = normalize(wo + wi);
@@ -266,9 +268,10 @@ RGB Bsdf::eval(Vec3 wo, Vec3 wi) const {
 
 Bsdf::LobeWeights Bsdf::lobe_probabilities(Vec3 wo) const {
   // Roughly each lobe's share of the directional albedo at wo.
-  const float glossy = ggx::albedo(wo.z, alpha_, f0_.average(), f90_);
+  const float glossy = specular_ ? ggx::albedo(wo.z, alpha_, f0_.average(), f90_) : 0.0f;
   const float diffuse =
-      diffuse_colour_.average() * (1 - ggx::albedo(wo.z, alpha_, dielectric_f0_, dielectric_f90_));
+      diffuse_colour_.average() *
+      (specular_ ? 1 - ggx::albedo(wo.z, alpha_, dielectric_f0_, dielectric_f90_) : 1.0f);
   float sheen = 0, scale = 1;
   if (sheen_max_ > 0) {
     sheen = sheen_colour_.average() * sheen::albedo(wo.z, sheen_alpha_);

@@ -73,6 +73,7 @@ class Bsdf {
   float alpha_;
   RGB sheen_colour_;
   float sheen_alpha_;
+  bool specular_ = true;  // false when f0 and f90 are 0: the GGX layer adds nothing
   float sheen_max_;
 };
 

@@ -1,5 +1,6 @@
 #include "render/filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -40,13 +41,36 @@ std::vector<float> tabulate(const PixelFilter& filter) {
 }
 }  // namespace
 
-FilterSampler::FilterSampler(const PixelFilter& filter)
-    : radius_(0.5f * filter.width), table_(tabulate(filter)) {}
+FilterSampler::FilterSampler(const PixelFilter& filter) : radius_(0.5f * filter.width) {
+  // CDF of the piecewise-constant tabulated profile, then its inverse on an even u grid.
+  const std::vector<float> f = tabulate(filter);
+  std::vector<double> cdf(f.size() + 1, 0.0);
+  for (size_t i = 0; i < f.size(); ++i)
+    cdf[i + 1] = cdf[i] + std::max(0.0, double(f[i]));
+  if (!(cdf.back() > 0)) throw std::invalid_argument("pixel filter has no weight");
+  constexpr int kInverse = 4096;
+  inverse_.resize(kInverse + 1);
+  size_t bin = 0;
+  for (int k = 0; k <= kInverse; ++k) {
+    const double target = cdf.back() * double(k) / kInverse;
+    while (bin + 1 < f.size() && cdf[bin + 1] < target)
+      ++bin;
+    const double width = cdf[bin + 1] - cdf[bin];
+    const double frac = width > 0 ? std::clamp((target - cdf[bin]) / width, 0.0, 1.0) : 0.0;
+    inverse_[size_t(k)] = float((double(bin) + frac) / double(f.size()));
+  }
+}
+
+float FilterSampler::offset(float u) const {
+  const float x = u * float(inverse_.size() - 1);
+  const size_t i = std::min(size_t(x), inverse_.size() - 2);
+  const float t = x - float(i);
+  const float v = inverse_[i] + (inverse_[i + 1] - inverse_[i]) * t;
+  return (v - 0.5f) * 2 * radius_;
+}
 
 Vec2 FilterSampler::sample(Vec2 u) const {
-  const float x = table_.sample_continuous(u.x, nullptr);
-  const float y = table_.sample_continuous(u.y, nullptr);
-  return {(x - 0.5f) * 2 * radius_, (y - 0.5f) * 2 * radius_};
+  return {offset(u.x), offset(u.y)};
 }
 
 }  // namespace liondance::render

@@ -2,7 +2,8 @@
 // Pixel filters by filter importance sampling: a sample's film offset is drawn from the filter
 // itself (separable, tabulated), so every sample has weight 1 and touches only its own pixel.
 
-#include "render/distribution.h"
+#include <vector>
+
 #include "render/math.h"
 #include "render/scene.h"
 
@@ -19,8 +20,12 @@ class FilterSampler {
   float radius() const { return radius_; }
 
  private:
+  float offset(float u) const;
+
   float radius_;
-  Distribution1D table_;
+  // The inverse of the tabulated profile's CDF at kInverse + 1 evenly spaced u, in [0, 1]
+  // of the support: a sample is one lookup and a lerp instead of a binary search.
+  std::vector<float> inverse_;
 };
 
 }  // namespace liondance::render
