@@ -16,3 +16,13 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE liondance::render benchmark::benchmark)
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 liondance_target_defaults(render_bench)
+
+# The animator: pose_at per frame and building a Performance (docs/anim.md).
+add_executable(anim_bench anim_bench.cpp)
+target_link_libraries(anim_bench PRIVATE liondance::anim benchmark::benchmark)
+target_include_directories(anim_bench PRIVATE ${PROJECT_SOURCE_DIR})
+liondance_target_defaults(anim_bench)
+
+# One frame posed and skinned: both dancers and the costume, default assets (docs/anim.md,
+# "Assets, skinning and export"; budget 5 ms).
+target_sources(anim_bench PRIVATE skinning_bench.cpp)

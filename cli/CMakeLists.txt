@@ -1,4 +1,7 @@
 add_executable(liondance
+  animate_command.cpp
+  assets_command.cpp
+  contact_sheet.cpp
   main.cpp
   piles_command.cpp
   plan_command.cpp

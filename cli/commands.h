@@ -22,5 +22,7 @@ Runner add_plan_command(CLI::App& app);
 Runner add_piles_command(CLI::App& app);
 Runner add_version_command(CLI::App& app);
 Runner add_render_gltf_command(CLI::App& app);
+Runner add_assets_command(CLI::App& app);
+Runner add_animate_command(CLI::App& app);
 
 }  // namespace liondance::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   add(cli::add_piles_command);
   add(cli::add_version_command);
   add(cli::add_render_gltf_command);
+  add(cli::add_assets_command);
+  add(cli::add_animate_command);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,6 @@ add_library(liondance_shot
 add_library(liondance::shot ALIAS liondance_shot)
 target_include_directories(liondance_shot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(liondance_shot
-  PUBLIC liondance::core liondance::planner
+  PUBLIC liondance::core liondance::planner liondance::anim
   PRIVATE nlohmann_json::nlohmann_json)
 liondance_target_defaults(liondance_shot)

@@ -68,6 +68,22 @@ class Reader {
     return input;
   }
 
+  // lion.rhythm, lion.characters and fps; every field optional.
+  AnimationInput read_animation(const JsonValue& root) const {
+    AnimationInput a;
+    if (const JsonValue* fps = root.find("fps")) {
+      a.fps = positive_number(*fps, "/fps");
+      if (a.fps > 1000)
+        fail("/fps", fps->line, "expected at most 1000 frames a second, got " + fps->text);
+    }
+    const JsonValue* lion = root.find("lion");
+    if (!lion) return a;
+    if (const JsonValue* r = lion->find("rhythm")) a.rhythm = read_rhythm(*r, "/lion/rhythm");
+    if (const JsonValue* c = lion->find("characters"))
+      a.characters = read_characters(*c, "/lion/characters");
+    return a;
+  }
+
   [[noreturn]] void fail(const std::string& pointer, int line, const std::string& problem) const {
     throw ShotError(file_, pointer, line, problem);
   }
@@ -272,6 +288,84 @@ class Reader {
     return costs;
   }
 
+  anim::Rhythm read_rhythm(const JsonValue& v, const std::string& pointer) const {
+    expect(v, Kind::kObject, pointer);
+    anim::Rhythm r;
+    struct Field {
+      const char* name;
+      double anim::Rhythm::*member;
+      double min, max;  // allowed range; min itself is allowed unless positive_only
+      bool positive_only;
+    };
+    static constexpr Field kFields[] = {
+        {"bpm", &anim::Rhythm::bpm, 0.0, 400.0, true},
+        {"beats_per_step", &anim::Rhythm::beats_per_step, 0.0, 64.0, true},
+        {"exaggeration", &anim::Rhythm::exaggeration, 0.0, 2.0, false},
+        {"anticipation", &anim::Rhythm::anticipation, 0.0, 0.4, false},
+        {"settle", &anim::Rhythm::settle, 0.0, 0.4, false},
+        {"lead_in_beats", &anim::Rhythm::lead_in_beats, 0.0, 1e6, false},
+        {"hold_beats", &anim::Rhythm::hold_beats, 0.0, 1e6, false},
+    };
+    for (const Field& f : kFields) {
+      const JsonValue* x = v.find(f.name);
+      if (!x) continue;
+      const std::string at = pointer_append(pointer, f.name);
+      const double value = f.positive_only ? positive_number(*x, at) : finite_number(*x, at);
+      if (value < f.min || value > f.max)
+        fail(at, x->line,
+             "expected a number in [" + number_text(f.min) + ", " + number_text(f.max) + "], got " +
+                 x->text);
+      r.*f.member = value;
+    }
+    return r;
+  }
+
+  std::map<std::string, CharacterInput> read_characters(const JsonValue& v,
+                                                        const std::string& pointer) const {
+    expect(v, Kind::kObject, pointer);
+    static constexpr const char* kRoles[] = {"dancer", "head_dancer", "tail_dancer", "costume"};
+    std::map<std::string, CharacterInput> out;
+    for (std::size_t i = 0; i < v.keys.size(); ++i) {
+      const std::string& role = v.keys[i];
+      const JsonValue& c = v.elements[i];
+      const std::string at = pointer_append(pointer, role);
+      if (std::find_if(std::begin(kRoles), std::end(kRoles),
+                       [&](const char* r) { return role == r; }) == std::end(kRoles))
+        fail(
+            at, c.line,
+            "unknown character \"" + role + "\" (use dancer, head_dancer, tail_dancer or costume)");
+      CharacterInput ch;
+      ch.pointer = at;
+      ch.line = c.line;
+      if (c.kind == Kind::kString) {  // shorthand: just the asset path
+        ch.asset = c.text;
+      } else {
+        expect(c, Kind::kObject, at);
+        const JsonValue& asset = member(c, at, "asset");
+        expect(asset, Kind::kString, at + "/asset");
+        ch.asset = asset.text;
+        ch.pointer = at + "/asset";
+        ch.line = asset.line;
+        if (const JsonValue* map = c.find("joint_map")) {
+          const std::string mp = at + "/joint_map";
+          expect(*map, Kind::kObject, mp);
+          for (std::size_t k = 0; k < map->keys.size(); ++k) {
+            const JsonValue& target = map->elements[k];
+            expect(target, Kind::kString, pointer_append(mp, map->keys[k]));
+            ch.joint_map[map->keys[k]] = target.text;
+          }
+        }
+      }
+      if (ch.asset.empty()) fail(ch.pointer, ch.line, "expected a path to a .glb or .gltf file");
+      out[role] = ch;
+    }
+    if (out.count("dancer") && (out.count("head_dancer") || out.count("tail_dancer"))) {
+      const CharacterInput& d = out["dancer"];
+      fail(d.pointer, d.line, "give either dancer or head_dancer/tail_dancer, not both");
+    }
+    return out;
+  }
+
   static std::string number_text(double x) {
     char buf[64];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
@@ -292,8 +386,16 @@ Shot parse_shot(const std::string& text, const std::string& file) {
   }
   Shot shot;
   shot.file = file;
-  shot.planner = Reader(file).read(root);
+  Reader reader(file);
+  shot.planner = reader.read(root);
+  shot.animation = reader.read_animation(root);
   return shot;
+}
+
+std::filesystem::path Shot::resolve(const std::string& path) const {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return p;
+  return std::filesystem::path(file).parent_path() / p;
 }
 
 Shot load_shot(const std::filesystem::path& path) {

@@ -4,9 +4,11 @@
 // their sections. Extra fields are allowed.
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 
+#include "anim/rhythm.h"
 #include "planner/configuration.h"
 #include "planner/limits.h"
 #include "planner/pile.h"
@@ -37,9 +39,29 @@ struct PlannerInput {
   planner::CostWeights costs;
 };
 
+// A rigged glTF character the shot substitutes for a generated one (lion.characters).
+struct CharacterInput {
+  std::string asset;  // path as written; relative paths are relative to the shot file's folder
+  std::map<std::string, std::string> joint_map;  // asset joint name -> rig target name
+  std::string pointer;  // where it was given, for messages about the asset itself
+  int line = 0;
+};
+
+// The animation section: lion.rhythm, lion.characters, fps. All optional.
+struct AnimationInput {
+  anim::Rhythm rhythm;
+  double fps = 24.0;
+  // Keys "head_dancer", "tail_dancer", "dancer" (both dancers) and "costume".
+  std::map<std::string, CharacterInput> characters;
+};
+
 struct Shot {
   std::string file;  // where it was read from, for messages
   PlannerInput planner;
+  AnimationInput animation;
+
+  // A path from the shot file, resolved against the shot file's folder.
+  std::filesystem::path resolve(const std::string& path) const;
 };
 
 Shot load_shot(const std::filesystem::path& path);                  // throws ShotError

@@ -1,1 +1,28 @@
-liondance_test(anim_test SOURCES asset_io_test.cpp LIBS liondance::anim TinyGLTF::TinyGLTF)
+liondance_test(anim_test SOURCES asset_io_test.cpp skeleton_test.cpp ik_test.cpp quality_test.cpp performance_test.cpp
+  # Assets, skinning and export.
+  asset_generator_test.cpp character_test.cpp costume_stretch_test.cpp gltf_io_test.cpp
+  shot_animation_test.cpp skinning_test.cpp
+  LIBS liondance::anim liondance::shot TinyGLTF::TinyGLTF)
+
+# The exported shot must pass the Khronos glTF validator (scripts/install-deps installs it under
+# build/tools; LIONDANCE_GLTF_VALIDATOR_MODULES points elsewhere). A missing node or validator
+# fails the test: scripts/install-deps provides both, so a skip would only hide a broken setup.
+find_program(LIONDANCE_NODE node)
+set(LIONDANCE_GLTF_VALIDATOR_MODULES "${PROJECT_SOURCE_DIR}/build/tools/node_modules"
+    CACHE PATH "node_modules folder holding gltf-validator")
+foreach(mode linear cubic)
+  set(_glb "${CMAKE_CURRENT_BINARY_DIR}/exported_shot_${mode}.glb")
+  add_test(NAME gltf_export_${mode}
+           COMMAND liondance animate ${PROJECT_SOURCE_DIR}/scenes/default.json --fps 12
+                   --interpolation ${mode} --glb ${_glb})
+  set_tests_properties(gltf_export_${mode} PROPERTIES FIXTURES_SETUP exported_shot_${mode})
+  if(LIONDANCE_NODE)
+    add_test(NAME gltf_validator_${mode}
+             COMMAND ${LIONDANCE_NODE} ${PROJECT_SOURCE_DIR}/scripts/validate-gltf.js
+                     --modules ${LIONDANCE_GLTF_VALIDATOR_MODULES} ${_glb})
+  else()
+    add_test(NAME gltf_validator_${mode}
+             COMMAND ${CMAKE_COMMAND} -E false "node not found: run scripts/install-deps")
+  endif()
+  set_tests_properties(gltf_validator_${mode} PROPERTIES FIXTURES_REQUIRED exported_shot_${mode})
+endforeach()

@@ -1,0 +1,197 @@
+#pragma once
+// Footsteps to the motion of both dancers: key postures per configuration, actions in a stance
+// action graph, swings over the piles, and pose_at(t), a pure function of t.
+// docs/anim.md has the posture rules, the action graph and the swing curves.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "anim/math.h"
+#include "anim/rhythm.h"
+#include "anim/skeleton.h"
+#include "planner/configuration.h"
+#include "planner/pile.h"
+
+namespace liondance::anim {
+
+enum Dancer : int { kHeadDancer = 0, kTailDancer = 1 };
+inline int dancer_of_leg(int leg) {
+  return leg / 2;
+}
+
+// Martial-art stances of one dancer, from where its two feet stand (docs/anim.md).
+enum class Stance {
+  kReady,     // bing bu: feet close (< 0.45 m), upright
+  kHorse,     // ma bu: feet side by side and wide, pelvis low between them
+  kBowLeft,   // gong bu, left foot forward: weight shifted onto the front foot
+  kBowRight,  // gong bu, right foot forward
+  kEmpty,     // xu bu: one foot on a plate much higher (> 0.30 m) than the other
+};
+inline constexpr int kStanceCount = 5;
+const char* stance_name(Stance s);  // "ready", "horse", "bow-left", "bow-right", "empty"
+
+// Where one foot is held while it stands on a plate (exact lock: it does not move).
+struct Plant {
+  int leg = 0;
+  planner::PileIndex pile = 0;
+  Vec3 sole;         // the sole's centre, on the plate top over the plate centre
+  double yaw = 0.0;  // the foot's heading, radians about +z
+  double t_land = 0.0;
+  double t_lift = 0.0;  // +infinity for the last plant
+};
+
+// One swing of a free foot from plate to plate.
+struct Swing {
+  int step = 0;  // index of the footstep (transition) in the plan
+  int leg = 0;
+  planner::PileIndex from = 0;
+  planner::PileIndex to = 0;
+  double t_lift = 0.0;
+  double t_land = 0.0;
+  Vec3 sole_from;
+  Vec3 sole_to;
+  double yaw_from = 0.0;
+  double yaw_to = 0.0;
+  double apex = 0.0;         // sole height while it crosses (z)
+  double rise_end = 0.35;    // swing phase (0 lift, 1 land) when the sole reaches the apex
+  double fall_begin = 0.65;  // and when it starts down
+  double highest = 0.0;      // highest plate top under the swing corridor (from/to included)
+  std::vector<planner::PileIndex> corridor;  // piles other than from/to under the corridor
+};
+
+// One edge taken in the stance action graph: the stepping dancer's controller chain.
+struct Action {
+  int step = 0;
+  int dancer = 0;
+  int leg = 0;
+  Stance from = Stance::kReady;
+  Stance to = Stance::kReady;
+  double t_begin = 0.0;  // anticipate: dip and shift the weight onto the support foot
+  double t_lift = 0.0;   // raise the free leg (and move the pelvis)
+  double t_land = 0.0;   // lower the free leg onto its plate; then settle
+  double t_end = 0.0;
+};
+
+// The points and frames the costume (and the renderer, through it) needs, per frame.
+struct Anchors {
+  Transform lion_head;  // the lion-head prop: origin at its centre, x forward, z up
+  Vec3 head_left_shoulder;
+  Vec3 head_right_shoulder;
+  Transform head_pelvis;
+  Transform tail_pelvis;
+  Vec3 tail_back;            // on the tail dancer's back, between the shoulder blades
+  Vec3 tail_point;           // where the lion's tail hangs from: behind the tail dancer's pelvis
+  std::array<Vec3, 2> grip;  // where the tail dancer's hands hold the head dancer's waist
+};
+
+// Where a foot is at a moment: planted (locked on plant `plant`) or swinging.
+struct FootState {
+  bool planted = true;
+  int plant = 0;   // index into Performance::plants() when planted
+  int swing = -1;  // index into Performance::swings() when swinging
+  Vec3 sole;       // target position of the sole's centre (for a level foot)
+  double yaw = 0.0;
+  // 0 while planted (the sole level at `yaw`); rising to 1 mid-swing, where the foot follows
+  // the shank (neutral ankle) instead of staying level.
+  double relax = 0.0;
+};
+
+struct DancerPoses {
+  std::array<Pose, 2> pose;                                 // [head dancer, tail dancer]
+  std::array<std::array<Transform, kJointCount>, 2> world;  // forward_kinematics of pose
+  Anchors anchors;
+  std::array<FootState, 4> feet;  // legs in the planner's order
+  int unreached = 0;  // limbs (legs, head dancer's arms) whose IK target was out of reach
+  std::array<int, 2> unreached_by{};  // the same, per dancer
+  // Heel raise of each foot, radians: the foot pivots about its toe edge (which keeps its
+  // place) when the ankle would otherwise bend up too far; 0 for a flat foot.
+  std::array<double, 4> heel_raise{};
+  double grip_gap = 0.0;  // how far the tail dancer's hands stop short of the waist, metres
+};
+
+// The trunk of one dancer in a key posture; interpolated component-wise between keys.
+struct KeyPosture {
+  Vec3 pelvis;
+  double yaw = 0.0;           // heading of the pelvis (and the lion)
+  double pelvis_pitch = 0.0;  // forward tilt
+  double pelvis_roll = 0.0;   // + raises the left hip
+  double chest_pitch = 0.0;
+  double chest_roll = 0.0;
+  double head_pitch = 0.0;
+  Stance stance = Stance::kReady;
+};
+
+class Performance {
+ public:
+  static constexpr double kClearance = 0.10;  // sole above every plate under the swing corridor
+
+  // `configurations` as the planner returns them (start first); consecutive ones differ in
+  // exactly one leg. Throws std::invalid_argument for an empty list, a pile index out of
+  // range, a transition that moves other than one leg, or a bad rhythm.
+  Performance(planner::Piles piles, std::vector<planner::Configuration> configurations,
+              const Rhythm& rhythm = {}, const Skeleton& head = make_skeleton(),
+              const Skeleton& tail = make_skeleton());
+
+  // Both dancers at time t (seconds; clamped to [0, duration()]). Depends on t and the
+  // constructor's inputs only: any frame alone, in any order, gives bitwise the same result.
+  DancerPoses pose_at(double t) const;
+
+  double duration() const;
+  int frame_count(double fps) const;  // frames 0 .. at t = f / fps covering the shot
+  std::size_t steps() const { return configurations_.size() - 1; }
+  double step_begin(std::size_t step) const;  // the key posture times are step_begin(0..steps)
+
+  const planner::Piles& piles() const { return piles_; }
+  const std::vector<planner::Configuration>& configurations() const { return configurations_; }
+  const Rhythm& rhythm() const { return rhythm_; }
+  const Skeleton& skeleton(int dancer) const { return skeletons_[dancer]; }
+  const std::vector<Plant>& plants() const { return plants_; }
+  const std::vector<Swing>& swings() const { return swings_; }
+  const std::vector<Action>& actions() const { return actions_; }
+  const KeyPosture& key(std::size_t configuration, int dancer) const {
+    return keys_[configuration][dancer];
+  }
+  // Foot of `leg` at time t (planted or swinging), without posing the bodies.
+  FootState foot_at(int leg, double t) const;
+
+ private:
+  struct Located {
+    std::size_t step;
+    double u;  // phase in the step, [0, 1]
+  };
+  Located locate(double t) const;
+  // pose_at, optionally without the tail dancer (the head dancer's key search needs only it).
+  DancerPoses evaluate(double t, bool with_tail) const;
+  KeyPosture blended(int dancer, Located at) const;
+  void build_plants();
+  std::vector<double> choose_foot_yaws();  // returns the rule's yaws
+  void refine_foot_yaws(const std::vector<double>& rule_yaw);
+  // The plain posture rule for dancer d in configuration i (docs/anim.md, "Posture rules"), with
+  // the search's free parameters.
+  KeyPosture rule_key(std::size_t configuration, int dancer, double bend, double shift,
+                      double dip) const;
+  void build_keys();
+  void build_swings();
+
+  planner::Piles piles_;
+  std::vector<planner::Configuration> configurations_;
+  Rhythm rhythm_;
+  std::array<Skeleton, 2> skeletons_;
+  std::vector<double> facing_;                // lion heading per configuration (unwrapped)
+  std::vector<std::array<int, 4>> plant_of_;  // per configuration, each leg's plant
+  std::vector<Plant> plants_;
+  std::vector<Swing> swings_;  // one per step
+  std::vector<Action> actions_;
+  std::vector<std::array<KeyPosture, 2>> keys_;
+};
+
+// The middle of the sole's front (toe) edge in the foot frame: where a planted foot is locked
+// (with a flat foot the whole sole is locked with it).
+Vec3 toe_offset(const Skeleton& skeleton);
+
+// Points of a dancer's sole (a grid over the bottom of the foot box) for a foot frame.
+std::vector<Vec3> sole_points(const Skeleton& skeleton, const Transform& ankle, int nx = 5,
+                              int ny = 3);
+
+}  // namespace liondance::anim

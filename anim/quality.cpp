@@ -1,0 +1,218 @@
+// Sampling a performance and measuring its feet, bodies and smoothness.
+
+#include "anim/quality.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "anim/body.h"
+
+namespace liondance::anim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The sole as a level rectangle: centre, axes and half extents.
+struct Sole {
+  Vec3 centre;
+  Vec3 fx, fy;
+  double hx, hy;
+  double bottom;  // lowest corner
+};
+
+Sole sole_of(const Skeleton& s, const Transform& ankle) {
+  Sole r;
+  r.centre = ankle.apply(s.sole_centre_offset());
+  r.fx = normalize(rotate(ankle.rotation, {1, 0, 0}));
+  r.fy = normalize(rotate(ankle.rotation, {0, 1, 0}));
+  r.hx = 0.5 * s.foot_length();
+  r.hy = 0.5 * s.foot_width();
+  r.bottom = kInf;
+  for (double a : {-1.0, 1.0})
+    for (double b : {-1.0, 1.0})
+      r.bottom = std::min(r.bottom, (r.centre + a * r.hx * r.fx + b * r.hy * r.fy).z);
+  return r;
+}
+
+// Horizontal distance from a pile's axis to the sole rectangle (0 inside).
+double plan_distance(const Sole& s, const planner::Pile& p) {
+  const Vec3 d{p.x - s.centre.x, p.y - s.centre.y, 0.0};
+  const double u = dot(d, s.fx), v = dot(d, s.fy);
+  const double cu = std::clamp(u, -s.hx, s.hx), cv = std::clamp(v, -s.hy, s.hy);
+  return std::hypot(u - cu, v - cv);
+}
+
+struct JerkTracker {
+  std::array<std::array<Vec3, 2 * kJointCount>, 4> ring{};
+  int count = 0;
+  double max = 0.0;
+  void add(const DancerPoses& p, double dt) {
+    auto& slot = ring[count % 4];
+    for (int d = 0; d < 2; ++d)
+      for (int j = 0; j < kJointCount; ++j)
+        slot[d * kJointCount + j] = p.world[d][j].translation;
+    ++count;
+    if (count < 4) return;
+    const auto& a = ring[(count - 4) % 4];
+    const auto& b = ring[(count - 3) % 4];
+    const auto& c = ring[(count - 2) % 4];
+    const auto& e = ring[(count - 1) % 4];
+    for (int j = 0; j < 2 * kJointCount; ++j) {
+      const Vec3 jerk = (1.0 / (dt * dt * dt)) * (e[j] - 3.0 * c[j] + 3.0 * b[j] - a[j]);
+      max = std::max(max, length(jerk));
+    }
+  }
+};
+
+}  // namespace
+
+QualityReport measure_quality(const Performance& perf, const QualityOptions& options) {
+  if (!(options.fps > 0.0) || options.oversample < 1)
+    throw std::invalid_argument("measure_quality: fps must be > 0 and oversample >= 1");
+  QualityReport r;
+  r.fps = options.fps;
+  r.seconds = perf.duration();
+  r.min_swing_clearance_m = kInf;
+  r.min_body_distance_m = kInf;
+  const double rate = options.fps * options.oversample;
+  const double dt = 1.0 / rate;
+  r.samples = frame_count(r.seconds, rate);
+  const auto& piles = perf.piles();
+  JerkTracker jerk;
+  double worst_excess = 0.0;
+
+  for (int i = 0; i < r.samples; ++i) {
+    const double t = std::min(i * dt, r.seconds);
+    const DancerPoses p = perf.pose_at(t);
+    r.ik_failures += p.unreached;
+    r.max_grip_gap_mm = std::max(r.max_grip_gap_mm, 1e3 * p.grip_gap);
+
+    // Feet: slide, plates, penetration, clearance
+    for (int leg = 0; leg < 4; ++leg) {
+      const int d = dancer_of_leg(leg);
+      const Skeleton& s = perf.skeleton(d);
+      const int ankle = leg % 2 == 0 ? kLAnkle : kRAnkle;
+      const Sole sole = sole_of(s, p.world[d][ankle]);
+      const FootState& f = p.feet[leg];
+      if (f.planted) {
+        const Plant& plant = perf.plants()[f.plant];
+        const planner::Pile& pile = piles[plant.pile];
+        // The lock: the toe edge's middle (the whole sole when the heel is down).
+        const Vec3 toe = p.world[d][ankle].apply(toe_offset(s));
+        const Vec3 lock = plant.sole + (0.5 * s.foot_length()) *
+                                           Vec3{det_cos(plant.yaw), det_sin(plant.yaw), 0.0};
+        r.planted_slide_mm = std::max(r.planted_slide_mm, 1e3 * distance(toe, lock));
+        if (p.heel_raise[leg] == 0.0)
+          r.planted_slide_mm =
+              std::max(r.planted_slide_mm, 1e3 * distance(sole.centre, plant.sole));
+        r.max_heel_raise_deg = std::max(r.max_heel_raise_deg, p.heel_raise[leg] / kDegree);
+        r.plate_offset_mm = std::max(
+            r.plate_offset_mm, 1e3 * std::hypot(sole.centre.x - pile.x, sole.centre.y - pile.y));
+        bool outside = false;
+        for (double a : {-1.0, 1.0})
+          for (double b : {-1.0, 1.0}) {
+            const Vec3 c = sole.centre + a * sole.hx * sole.fx + b * sole.hy * sole.fy;
+            outside |= std::hypot(c.x - pile.x, c.y - pile.y) > pile.radius + 1e-9;
+          }
+        r.sole_outside_plate += outside;
+      }
+      r.penetration_mm = std::max(r.penetration_mm, -1e3 * sole.bottom);  // the ground
+      for (std::size_t k = 0; k < piles.size(); ++k) {
+        const planner::Pile& pile = piles[k];
+        if (std::hypot(pile.x - sole.centre.x, pile.y - sole.centre.y) > pile.radius + 0.3)
+          continue;
+        const double dist = plan_distance(sole, pile);
+        if (dist >= pile.radius) continue;  // not over this pile
+        const double depth = std::min(pile.height - sole.bottom, pile.radius - dist);
+        r.penetration_mm = std::max(r.penetration_mm, 1e3 * depth);
+        if (!f.planted) {
+          const Swing& w = perf.swings()[f.swing];
+          if (k != w.from && k != w.to)
+            r.min_swing_clearance_m = std::min(r.min_swing_clearance_m, sole.bottom - pile.height);
+        }
+      }
+    }
+
+    // Joint limits
+    for (int d = 0; d < 2; ++d)
+      for (const LimitViolation& v : check_limits(p.pose[d])) {
+        ++r.limit_violations;
+        const double excess = std::max(v.min - v.value, v.value - v.max);
+        if (excess > worst_excess) {
+          worst_excess = excess;
+          r.worst_limit_dof = std::string(d == 0 ? "head:" : "tail:") + dof_name(v.joint, v.axis);
+        }
+      }
+
+    // Bodies
+    const BodyContact c = body_distance(body_capsules(perf.skeleton(0), p.world[0]),
+                                        body_capsules(perf.skeleton(1), p.world[1]));
+    if (c.distance < r.min_body_distance_m) {
+      r.min_body_distance_m = c.distance;
+      r.closest_parts =
+          std::string("head:") + body_part_name(c.part_a) + " / tail:" + body_part_name(c.part_b);
+    }
+    jerk.add(p, dt);
+  }
+  r.worst_limit_excess_deg = worst_excess / kDegree;
+  r.interpenetration_mm = std::max(0.0, -1e3 * r.min_body_distance_m);
+  r.max_joint_jerk = jerk.max;
+
+  // Dimensionless jerk of each swing, sampled finely.
+  double sum = 0.0;
+  for (const Swing& w : perf.swings()) {
+    const int n = 400;
+    const double T = w.t_land - w.t_lift, h = T / n;
+    std::vector<Vec3> x(n + 1);
+    for (int i = 0; i <= n; ++i)
+      x[i] = perf.foot_at(w.leg, w.t_lift + i * h).sole;
+    double path = 0.0, integral = 0.0;
+    for (int i = 0; i < n; ++i)
+      path += distance(x[i + 1], x[i]);
+    for (int i = 0; i + 3 <= n; ++i) {
+      const Vec3 j = (1.0 / (h * h * h)) * (x[i + 3] - 3.0 * x[i + 2] + 3.0 * x[i + 1] - x[i]);
+      integral += dot(j, j) * h;
+    }
+    const double dj = path > 0.0 ? integral * std::pow(T, 5.0) / (path * path) : 0.0;
+    r.max_dimensionless_jerk = std::max(r.max_dimensionless_jerk, dj);
+    sum += dj;
+  }
+  if (!perf.swings().empty()) r.mean_dimensionless_jerk = sum / double(perf.swings().size());
+  return r;
+}
+
+std::string describe(const QualityReport& r) {
+  std::string out;
+  char line[256];
+  auto add = [&](const char* fmt, auto... args) {
+    std::snprintf(line, sizeof line, fmt, args...);
+    out += line;
+    out += '\n';
+  };
+  add("samples: %d over %.3f s (%.1f fps x %d)", r.samples, r.seconds, r.fps,
+      r.fps > 0.0 ? int(std::lround(r.samples / std::max(r.seconds, 1e-9) / r.fps)) : 0);
+  add("planted-foot slide: %.4f mm (largest heel raise %.1f deg)", r.planted_slide_mm,
+      r.max_heel_raise_deg);
+  add("planted sole off plate centre: %.4f mm; corners off the plate: %d", r.plate_offset_mm,
+      r.sole_outside_plate);
+  add("foot penetration (piles, ground): %.4f mm", r.penetration_mm);
+  add("lowest swing over another plate: %.4f m", r.min_swing_clearance_m);
+  add("IK reach failures: %d", r.ik_failures);
+  add("joint-limit violations: %d (worst %.3f deg %s)", r.limit_violations,
+      r.worst_limit_excess_deg, r.worst_limit_dof.c_str());
+  add("closest approach of the dancers: %.4f m (%s); interpenetration %.4f mm",
+      r.min_body_distance_m, r.closest_parts.c_str(), r.interpenetration_mm);
+  add("tail grip gap: %.2f mm", r.max_grip_gap_mm);
+  add("max joint jerk: %.1f m/s^3", r.max_joint_jerk);
+  add("dimensionless swing jerk: max %.0f, mean %.0f", r.max_dimensionless_jerk,
+      r.mean_dimensionless_jerk);
+  if (r.costume_stretch) add("costume stretch: %.4f", *r.costume_stretch);
+  return out;
+}
+
+}  // namespace liondance::anim

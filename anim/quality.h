@@ -1,0 +1,61 @@
+#pragma once
+// Measured quality of a performance, sampled over its whole length (docs/anim.md, "Quality").
+
+#include <optional>
+#include <string>
+
+#include "anim/performance.h"
+
+namespace liondance::anim {
+
+struct QualityOptions {
+  double fps = 24.0;
+  int oversample = 4;  // samples per frame (the measures run at fps * oversample)
+};
+
+struct QualityReport {
+  double fps = 0.0;
+  int samples = 0;
+  double seconds = 0.0;
+
+  // Feet
+  // Largest move of a planted foot from its lock: the toe edge's middle, and the sole's centre
+  // too while the heel is down.
+  double planted_slide_mm = 0.0;
+  double max_heel_raise_deg = 0.0;  // planted feet pivot about the toe edge when the ankle is
+                                    // bent up too far
+  double plate_offset_mm =
+      0.0;                      // largest horizontal offset of a planted sole from its plate centre
+  int sole_outside_plate = 0;   // planted foot-samples with a sole corner off its plate
+  double penetration_mm = 0.0;  // deepest a sole goes into a pile (cylinder) or the ground
+  // Lowest a swinging sole passes above a plate under it (plates other than the swing's own
+  // two); +infinity when no swing passes over another plate.
+  double min_swing_clearance_m = 0.0;
+
+  // Bodies
+  int ik_failures = 0;       // limb-samples whose target was out of reach
+  int limit_violations = 0;  // DOF-samples outside the joint limits
+  double worst_limit_excess_deg = 0.0;
+  std::string worst_limit_dof;       // e.g. "tail:l_ankle.a(y)"
+  double min_body_distance_m = 0.0;  // capsule model, head vs tail dancer; < 0 overlaps
+  double interpenetration_mm = 0.0;  // max(0, -min_body_distance)
+  std::string closest_parts;         // e.g. "tail:head / head:waist"
+  double max_grip_gap_mm = 0.0;      // tail dancer's hands short of the head dancer's waist
+
+  // Smoothness
+  double max_joint_jerk = 0.0;  // m/s^3, world joint positions (third differences)
+  // Dimensionless squared jerk of each swinging sole, (T^5 / L^2) * integral |x'''|^2 dt
+  // (T duration, L path length; 720 for a straight minimum-jerk move).
+  double max_dimensionless_jerk = 0.0;
+  double mean_dimensionless_jerk = 0.0;
+
+  // Hook for the costume: the largest stretch of the lion's cloth, filled by the costume code.
+  std::optional<double> costume_stretch;
+};
+
+QualityReport measure_quality(const Performance& performance, const QualityOptions& options = {});
+
+// One "name: value unit" line per measure.
+std::string describe(const QualityReport& report);
+
+}  // namespace liondance::anim

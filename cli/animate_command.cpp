@@ -1,0 +1,313 @@
+// liondance animate SHOT.json: plans the shot, animates both dancers and the costume, and
+// exports the animated shot (glTF binary), a quality report and a contact sheet.
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "anim/asset_generator.h"
+#include "anim/cast.h"
+#include "anim/costume_stretch.h"
+#include "anim/lion_rig.h"
+#include "anim/performance.h"
+#include "anim/quality.h"
+#include "anim/shot_export.h"
+#include "anim/skinning.h"
+#include "cli/commands.h"
+#include "cli/contact_sheet.h"
+#include "planner/search.h"
+#include "shot/shot.h"
+
+namespace liondance::cli {
+
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+struct AnimateArgs {
+  std::string shot;
+  std::string glb;
+  bool report = false;
+  bool json = false;
+  double fps = 0.0;
+  CLI::Option* fps_option = nullptr;
+  std::string interpolation = "linear";
+  std::string contact_sheet;
+  int sheet_frames = 6;
+};
+
+int bad_input(const std::string& message) {
+  std::cerr << "liondance animate: " << message << "\n";
+  return kExitBadInput;
+}
+
+// The shot's characters; a bad asset is a bad input naming the shot field that gave it.
+anim::CastSources cast_sources(const shot::Shot& shot) {
+  anim::CastSources sources;
+  const auto& chars = shot.animation.characters;
+  auto source = [&](const char* role) -> std::optional<anim::CharacterSource> {
+    auto it = chars.find(role);
+    if (it == chars.end()) return std::nullopt;
+    const std::filesystem::path path = shot.resolve(it->second.asset);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      throw shot::ShotError(shot.file, it->second.pointer, it->second.line,
+                            "character asset not found: " + path.string());
+    return anim::CharacterSource{path, it->second.joint_map};
+  };
+  sources.head_dancer = source(chars.count("dancer") ? "dancer" : "head_dancer");
+  sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
+  sources.costume = source("costume");
+  return sources;
+}
+
+// Which shot field a character error belongs to.
+const shot::CharacterInput* character_field(const shot::Shot& shot, const std::string& message) {
+  for (const auto& [role, c] : shot.animation.characters)
+    if (message.find(shot.resolve(c.asset).string()) != std::string::npos) return &c;
+  return nullptr;
+}
+
+std::string table(const anim::QualityReport& q, const anim::ShotStretch& s) {
+  std::string out;
+  auto row = [&](const std::string& name, const std::string& value) {
+    out += fmt::format("  {:<34} {}\n", name, value);
+  };
+  out += "quality\n";
+  row("frames",
+      fmt::format("{} at {:g} fps ({:.2f} s, {} samples)", s.frames, q.fps, q.seconds, q.samples));
+  row("planted foot slide", fmt::format("{:.3f} mm", q.planted_slide_mm));
+  row("sole offset from plate centre", fmt::format("{:.1f} mm", q.plate_offset_mm));
+  row("sole corners off a plate", fmt::format("{} foot-samples", q.sole_outside_plate));
+  row("foot penetration", fmt::format("{:.2f} mm", q.penetration_mm));
+  row("min swing clearance", std::isfinite(q.min_swing_clearance_m)
+                                 ? fmt::format("{:.3f} m", q.min_swing_clearance_m)
+                                 : std::string("n/a"));
+  row("IK failures", fmt::format("{} limb-samples", q.ik_failures));
+  row("joint limit violations", fmt::format("{} (worst {:.2f} deg {})", q.limit_violations,
+                                            q.worst_limit_excess_deg, q.worst_limit_dof));
+  row("min body distance", fmt::format("{:.3f} m ({})", q.min_body_distance_m, q.closest_parts));
+  row("interpenetration", fmt::format("{:.1f} mm", q.interpenetration_mm));
+  row("max grip gap", fmt::format("{:.1f} mm", q.max_grip_gap_mm));
+  row("max joint jerk", fmt::format("{:.1f} m/s^3", q.max_joint_jerk));
+  row("dimensionless jerk (max / mean)",
+      fmt::format("{:.0f} / {:.0f}", q.max_dimensionless_jerk, q.mean_dimensionless_jerk));
+  out += "costume\n";
+  row("cloth stretch max (edge / rest)",
+      fmt::format("{:.3f} at frame {} (t {:.2f} s)", s.max_ratio, s.worst_frame, s.worst_time));
+  row("cloth stretch mean", fmt::format("{:.3f}", s.mean_ratio));
+  row("cloth compression min", fmt::format("{:.3f}", s.min_ratio));
+  row("cloth edges measured", fmt::format("{}", s.edges));
+  return out;
+}
+
+ordered_json report_json(const anim::QualityReport& q, const anim::ShotStretch& s,
+                         const std::string& shot_file) {
+  auto num = [](double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); };
+  ordered_json j;
+  j["shot"] = shot_file;
+  j["fps"] = q.fps;
+  j["frames"] = s.frames;
+  j["seconds"] = q.seconds;
+  j["quality"] = {{"planted_slide_mm", num(q.planted_slide_mm)},
+                  {"plate_offset_mm", num(q.plate_offset_mm)},
+                  {"sole_outside_plate", q.sole_outside_plate},
+                  {"penetration_mm", num(q.penetration_mm)},
+                  {"min_swing_clearance_m", num(q.min_swing_clearance_m)},
+                  {"ik_failures", q.ik_failures},
+                  {"limit_violations", q.limit_violations},
+                  {"worst_limit_excess_deg", num(q.worst_limit_excess_deg)},
+                  {"worst_limit_dof", q.worst_limit_dof},
+                  {"min_body_distance_m", num(q.min_body_distance_m)},
+                  {"interpenetration_mm", num(q.interpenetration_mm)},
+                  {"closest_parts", q.closest_parts},
+                  {"max_grip_gap_mm", num(q.max_grip_gap_mm)},
+                  {"max_joint_jerk", num(q.max_joint_jerk)},
+                  {"max_dimensionless_jerk", num(q.max_dimensionless_jerk)},
+                  {"mean_dimensionless_jerk", num(q.mean_dimensionless_jerk)}};
+  j["costume_stretch"] = {{"max_ratio", num(s.max_ratio)},     {"mean_ratio", num(s.mean_ratio)},
+                          {"min_ratio", num(s.min_ratio)},     {"worst_frame", s.worst_frame},
+                          {"worst_time_s", num(s.worst_time)}, {"edges", s.edges}};
+  return j;
+}
+
+// Piles as closed cylinders for the contact sheet.
+SheetMesh pile_mesh(const planner::Piles& piles) {
+  SheetMesh m;
+  m.colour = {0.55f, 0.18f, 0.12f};
+  constexpr int kSeg = 16;
+  for (const planner::Pile& p : piles) {
+    const auto base = static_cast<std::uint32_t>(m.positions.size() / 3);
+    for (int j = 0; j < kSeg; ++j) {
+      const double a = 2 * anim::kPi * j / kSeg;
+      const float x = float(p.x + p.radius * std::cos(a)), y = float(p.y + p.radius * std::sin(a));
+      m.positions.insert(m.positions.end(), {x, y, 0.0f, x, y, float(p.height)});
+    }
+    m.positions.insert(m.positions.end(), {float(p.x), float(p.y), float(p.height)});
+    const std::uint32_t centre = base + 2 * kSeg;
+    for (int j = 0; j < kSeg; ++j) {
+      const std::uint32_t b0 = base + 2 * j, t0 = b0 + 1, b1 = base + 2 * ((j + 1) % kSeg),
+                          t1 = b1 + 1;
+      m.indices.insert(m.indices.end(), {b0, b1, t1, b0, t1, t0, centre, t0, t1});
+    }
+  }
+  return m;
+}
+
+std::array<float, 3> display_colour(const anim::Character& c, const std::string& material) {
+  for (const anim::Material& m : c.asset().materials)
+    if (m.name == material) {
+      std::array<float, 3> out;
+      for (int k = 0; k < 3; ++k)  // linear base colour to display (gamma 2.2 is plenty here)
+        out[k] = float(std::pow(std::clamp(m.base_color[k], 0.0f, 1.0f), 1.0 / 2.2));
+      return out;
+    }
+  return {0.8f, 0.8f, 0.8f};
+}
+
+void write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::Performance& perf,
+                 const anim::Cast& cast) {
+  const int n = std::max(1, args.sheet_frames);
+  std::vector<SheetFrame> frames;
+  const SheetMesh piles = pile_mesh(perf.piles());
+  for (int i = 0; i < n; ++i) {
+    const double t = n == 1 ? 0.0 : perf.duration() * i / (n - 1);
+    SheetFrame f;
+    f.label = fmt::format("t {:.2f} s", t);
+    f.meshes.push_back(piles);
+    const anim::LionRig rig = anim::lion_rig(perf.pose_at(t));
+    for (const anim::CastMember& member : cast.members())
+      for (anim::SkinnedMesh& m :
+           anim::skin(*member.character, rig, anim::SkinMethod::kLinear, member.prefix)) {
+        SheetMesh s;
+        s.positions = std::move(m.positions);
+        s.indices = std::move(m.indices);
+        s.colour = display_colour(*member.character, m.material);
+        f.meshes.push_back(std::move(s));
+      }
+    frames.push_back(std::move(f));
+  }
+  SheetOptions options;
+  options.title = fmt::format("{}: {} steps, {:.1f} s (side view above, top view below)",
+                              std::filesystem::path(shot.file).filename().string(), perf.steps(),
+                              perf.duration());
+  write_contact_sheet(args.contact_sheet, frames, options);
+}
+
+int run_animate(const AnimateArgs& args) {
+  anim::ExportOptions export_options;
+  if (args.interpolation == "linear")
+    export_options.interpolation = anim::Interpolation::kLinear;
+  else if (args.interpolation == "cubic")
+    export_options.interpolation = anim::Interpolation::kCubicSpline;
+  else
+    return bad_input("unknown --interpolation '" + args.interpolation + "' (use linear or cubic)");
+  if (args.fps_option->count() > 0 &&
+      !(std::isfinite(args.fps) && args.fps > 0 && args.fps <= 1000))
+    return bad_input(fmt::format("--fps must be a number in (0, 1000], got {}", args.fps));
+  if (args.sheet_frames < 1 || args.sheet_frames > 32)
+    return bad_input("--sheet-frames must be between 1 and 32");
+
+  shot::Shot shot;
+  try {
+    shot = shot::load_shot(args.shot);
+  } catch (const shot::ShotError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const double fps = args.fps_option->count() > 0 ? args.fps : shot.animation.fps;
+  export_options.fps = fps;
+
+  // Plan the footsteps.
+  const shot::PlannerInput& input = shot.planner;
+  planner::Plan plan;
+  try {
+    planner::Planner planner(input.piles, input.limits, input.costs);
+    plan = planner.plan(input.start, input.goal);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(shot.file + ": " + e.what());
+  }
+  if (plan.status != planner::PlanStatus::kFound) {
+    std::cerr << "liondance animate: " << shot.file << ": " << planner::status_name(plan.status)
+              << ": " << plan.reason << "\n";
+    return plan.status == planner::PlanStatus::kNoPath ? kExitNoPath : kExitGaveUp;
+  }
+
+  // Animate, and bind the characters.
+  std::unique_ptr<anim::Performance> performance;
+  try {
+    performance = std::make_unique<anim::Performance>(input.piles, plan.configurations,
+                                                      shot.animation.rhythm);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(shot.file + ": /lion/rhythm: " + e.what());
+  }
+  std::unique_ptr<anim::Cast> cast;
+  try {
+    cast = std::make_unique<anim::Cast>(anim::make_cast(*performance, cast_sources(shot)));
+  } catch (const shot::ShotError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    const shot::CharacterInput* field = character_field(shot, e.what());
+    if (field) {
+      std::cerr << shot::ShotError(shot.file, field->pointer, field->line, e.what()).what() << "\n";
+    } else {
+      std::cerr << "liondance animate: " << shot.file << ": " << e.what() << "\n";
+    }
+    return kExitBadInput;
+  }
+
+  if (!args.glb.empty()) anim::export_shot_glb(*performance, *cast, args.glb, export_options);
+  if (!args.contact_sheet.empty()) write_sheet(args, shot, *performance, *cast);
+
+  if (args.report || args.json) {
+    anim::QualityOptions q;
+    q.fps = fps;
+    anim::QualityReport quality = anim::measure_quality(*performance, q);
+    const anim::ShotStretch stretch = anim::measure_costume_stretch(*performance, *cast, fps);
+    quality.costume_stretch = stretch.max_ratio;
+    if (args.json)
+      std::cout << report_json(quality, stretch, shot.file).dump(2) << "\n";
+    else
+      std::cout << table(quality, stretch);
+  } else {
+    std::cout << fmt::format("{}: {} steps, {:.2f} s, {} frames at {:g} fps", shot.file,
+                             performance->steps(), performance->duration(),
+                             performance->frame_count(fps), fps);
+    if (!args.glb.empty()) std::cout << ", glTF " << args.glb;
+    if (!args.contact_sheet.empty()) std::cout << ", contact sheet " << args.contact_sheet;
+    std::cout << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_animate_command(CLI::App& app) {
+  auto args = std::make_shared<AnimateArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "animate", "Plan and animate the shot; export glTF, a quality report, a contact sheet");
+  sub->add_option("shot", args->shot, "Shot file (JSON)")->required();
+  sub->add_option("--glb", args->glb, "Write the animated shot as glTF binary to this file");
+  sub->add_flag("--report", args->report, "Print the quality report (motion and costume)");
+  sub->add_flag("--json", args->json, "Print the quality report as JSON");
+  args->fps_option =
+      sub->add_option("--fps", args->fps, "Frames per second (default: the shot's, else 24)");
+  sub->add_option("--interpolation", args->interpolation,
+                  "glTF animation sampling: linear or cubic (CUBICSPLINE)")
+      ->capture_default_str();
+  sub->add_option("--contact-sheet", args->contact_sheet,
+                  "Write a contact sheet (PNG) of a few frames: side and top views");
+  sub->add_option("--sheet-frames", args->sheet_frames, "Frames on the contact sheet (1-32)")
+      ->capture_default_str();
+  return [args] { return run_animate(*args); };
+}
+
+}  // namespace liondance::cli

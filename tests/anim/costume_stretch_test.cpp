@@ -1,0 +1,62 @@
+// Costume stretch: exact at the bind pose, detects a stretched span, and stays within the
+// documented bar (docs/anim.md) on the generated layouts.
+
+#include "anim/costume_stretch.h"
+
+#include <gtest/gtest.h>
+
+#include "anim/asset_generator.h"
+#include "anim/lion_rig.h"
+#include "tests/anim/anim_cases.h"
+
+namespace liondance::anim {
+namespace {
+
+Character costume() {
+  return Character(default_costume_asset(), RigTarget::kHeadDancer, {}, default_costume_bind_rig());
+}
+const std::vector<std::string> kCloth = {std::begin(kClothPrimitives), std::end(kClothPrimitives)};
+
+TEST(CostumeStretch, OneAtTheBindPose) {
+  const Character c = costume();
+  const StretchMeter meter(c, kCloth);
+  EXPECT_GT(meter.edge_count(), 1000u);
+  const StretchStats s = meter.measure(skin(c, default_costume_bind_rig()));
+  EXPECT_NEAR(s.max_ratio, 1.0, 1e-4);
+  EXPECT_NEAR(s.min_ratio, 1.0, 1e-4);
+  EXPECT_NEAR(s.mean_ratio, 1.0, 1e-5);
+}
+
+TEST(CostumeStretch, PullingTheDancersApartStretchesTheCloth) {
+  const Character c = costume();
+  const StretchMeter meter(c, kCloth);
+  LionRig rig = default_costume_bind_rig();
+  // The tail dancer and everything on him 0.4 m further back.
+  for (Transform& t : rig.tail)
+    t.translation.x -= 0.4;
+  for (int a : {kAnchorTailBack, kAnchorLionTail})
+    rig.anchors[a].translation.x -= 0.4;
+  const StretchStats s = meter.measure(skin(c, rig));
+  EXPECT_GT(s.max_ratio, 1.3);
+  EXPECT_GT(s.mean_ratio, 1.02);
+  EXPECT_NEAR(s.min_ratio, 1.0, 0.05);  // the rigid head and the tail end do not change
+}
+
+// The bar: on every generated layout kind (seeds 1-3), the worst frame's longest cloth edge
+// stays under 2.5x its rest length, the mean edge under 1.1x, and no edge shrinks below 0.3x.
+TEST(CostumeStretch, WithinTheBarOnGeneratedLayouts) {
+  for (const testing::PlanCase& pc : testing::all_cases()) {
+    SCOPED_TRACE(pc.name);
+    ASSERT_EQ(pc.plan.status, planner::PlanStatus::kFound);
+    const Performance perf(pc.layout.piles, pc.plan.configurations);
+    const Cast cast = make_cast(perf);
+    const ShotStretch s = measure_costume_stretch(perf, cast, 12.0);
+    EXPECT_GT(s.frames, 0);
+    EXPECT_LT(s.max_ratio, 2.5) << "frame " << s.worst_frame;
+    EXPECT_LT(s.mean_ratio, 1.1);
+    EXPECT_GT(s.min_ratio, 0.3);
+  }
+}
+
+}  // namespace
+}  // namespace liondance::anim

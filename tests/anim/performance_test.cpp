@@ -1,0 +1,227 @@
+// The motion: determinism, continuity, feet on their plates, swings over the piles, posture
+// rules, anchors, rhythm.
+
+#include "anim/performance.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include "anim/quality.h"
+#include "tests/anim/anim_cases.h"
+
+namespace liondance::anim {
+namespace {
+
+using planner::Configuration;
+using planner::Pile;
+using planner::Piles;
+
+bool bit_identical(const DancerPoses& a, const DancerPoses& b) {
+  return std::memcmp(&a.pose, &b.pose, sizeof a.pose) == 0 &&
+         std::memcmp(&a.world, &b.world, sizeof a.world) == 0 &&
+         std::memcmp(&a.anchors.lion_head, &b.anchors.lion_head, sizeof a.anchors.lion_head) == 0;
+}
+
+const Performance& competition() {
+  static const Performance perf = [] {
+    const auto c = testing::plan_case(planner::LayoutKind::kCompetition, 1);
+    return Performance(c.layout.piles, c.plan.configurations);
+  }();
+  return perf;
+}
+
+// Four plates for a lion standing still: head dancer's feet at x = 1.1, tail's at x = 0.
+Piles stance_piles(double spread, double height = 1.0) {
+  return {{1.1, 0.5 * spread, height},
+          {1.1, -0.5 * spread, height},
+          {0.0, 0.25, height},
+          {0.0, -0.25, height}};
+}
+
+TEST(Performance, PoseAtIsDeterministicAndOrderIndependent) {
+  const Performance& perf = competition();
+  const int frames = perf.frame_count(24.0);
+  ASSERT_GT(frames, 100);
+  std::vector<DancerPoses> forward;
+  for (int f = 0; f < frames; ++f)
+    forward.push_back(perf.pose_at(f / 24.0));
+  // Backwards, and in a scrambled order: bit-identical.
+  for (int f = frames - 1; f >= 0; --f)
+    ASSERT_TRUE(bit_identical(perf.pose_at(f / 24.0), forward[f])) << "frame " << f;
+  for (int k = 0; k < frames; ++k) {
+    const int f = int((std::int64_t(k) * 7919) % frames);
+    ASSERT_TRUE(bit_identical(perf.pose_at(f / 24.0), forward[f])) << "frame " << f;
+  }
+  // A second performance built from the same inputs gives the same frames.
+  const auto c = testing::plan_case(planner::LayoutKind::kCompetition, 1);
+  const Performance again(c.layout.piles, c.plan.configurations);
+  for (int f = 0; f < frames; f += 17)
+    ASSERT_TRUE(bit_identical(again.pose_at(f / 24.0), forward[f])) << "frame " << f;
+}
+
+// Velocities from the left and the right agree at every key posture, lift-off and landing.
+TEST(Performance, MotionIsC1AcrossKeyBoundaries) {
+  const Performance& perf = competition();
+  std::vector<double> times;
+  for (std::size_t i = 0; i <= perf.steps(); ++i)
+    times.push_back(perf.step_begin(i));
+  for (const Swing& w : perf.swings()) {
+    times.push_back(w.t_lift);
+    times.push_back(w.t_land);
+  }
+  const double h = 1e-5;
+  double worst_jump = 0.0, worst_gap = 0.0;
+  for (double t : times) {
+    const DancerPoses a = perf.pose_at(t - h), b = perf.pose_at(t), c = perf.pose_at(t + h);
+    for (int d = 0; d < 2; ++d)
+      for (int j = 0; j < kJointCount; ++j) {
+        const Vec3 pa = a.world[d][j].translation, pb = b.world[d][j].translation,
+                   pc = c.world[d][j].translation;
+        const Vec3 left = (1.0 / h) * (pb - pa), right = (1.0 / h) * (pc - pb);
+        worst_jump = std::max(worst_jump, length(right - left));
+        worst_gap = std::max(worst_gap, std::max(length(pb - pa), length(pc - pb)));
+      }
+  }
+  // A velocity kink of v m/s would show as a jump of about v; C1 motion gives O(h).
+  EXPECT_LT(worst_jump, 2e-2);
+  EXPECT_LT(worst_gap, 1e-3);
+}
+
+// Planted feet: locked exactly on their lock (the toe edge), the sole over the plate centre,
+// every sole corner on the plate.
+TEST(Performance, PlantedFeetStayOnTheirPlates) {
+  const Performance& perf = competition();
+  const double end = perf.duration();
+  int checked = 0;
+  for (const Plant& plant : perf.plants()) {
+    const planner::Pile& pile = perf.piles()[plant.pile];
+    EXPECT_DOUBLE_EQ(plant.sole.x, pile.x);
+    EXPECT_DOUBLE_EQ(plant.sole.y, pile.y);
+    EXPECT_DOUBLE_EQ(plant.sole.z, pile.height);
+    const double t0 = std::max(plant.t_land, 0.0) + 1e-9, t1 = std::min(plant.t_lift, end) - 1e-9;
+    for (double t = t0; t <= t1; t += (t1 - t0) / 8.0 + 1e-9) {
+      const DancerPoses p = perf.pose_at(t);
+      const FootState& f = p.feet[plant.leg];
+      ASSERT_TRUE(f.planted);
+      const int d = dancer_of_leg(plant.leg);
+      const Skeleton& s = perf.skeleton(d);
+      const Transform ankle = p.world[d][plant.leg % 2 == 0 ? kLAnkle : kRAnkle];
+      const Vec3 lock =
+          plant.sole + (0.5 * s.foot_length()) * Vec3{det_cos(plant.yaw), det_sin(plant.yaw), 0.0};
+      EXPECT_LT(distance(ankle.apply(toe_offset(s)), lock), 1e-9);
+      if (p.heel_raise[plant.leg] == 0.0) {
+        EXPECT_LT(distance(ankle.apply(s.sole_centre_offset()), plant.sole), 1e-9);
+      }
+      for (const Vec3& q : sole_points(s, ankle, 2, 2))
+        EXPECT_LE(std::hypot(q.x - pile.x, q.y - pile.y), pile.radius);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+// A tall pile between two plates: the swing goes over it with the documented clearance.
+TEST(Performance, SwingClearsEveryPile) {
+  Piles piles = stance_piles(0.5);
+  piles.push_back({2.1, 0.25, 1.0});  // 4: where the head-left foot goes
+  piles.push_back({1.6, 0.25, 1.3});  // 5: a taller pile on the way
+  const std::vector<Configuration> plan{{{0, 1, 2, 3}}, {{4, 1, 2, 3}}};
+  const Performance perf(piles, plan);
+  ASSERT_EQ(perf.swings().size(), 1u);
+  const Swing& w = perf.swings()[0];
+  ASSERT_EQ(w.corridor.size(), 1u);
+  EXPECT_EQ(w.corridor[0], 5u);
+  EXPECT_GE(w.apex, 1.3 + Performance::kClearance);
+  const QualityReport r = measure_quality(perf);
+  EXPECT_GE(r.min_swing_clearance_m, Performance::kClearance - 1e-9);
+  EXPECT_LT(r.min_swing_clearance_m, 1.0) << "the swing did pass over the tall pile";
+  EXPECT_LE(r.penetration_mm, 1e-6);
+  // And the foot lands on its plate.
+  const DancerPoses end = perf.pose_at(perf.duration());
+  EXPECT_TRUE(end.feet[0].planted);
+  EXPECT_EQ(perf.plants()[end.feet[0].plant].pile, 4u);
+}
+
+TEST(Performance, PelvisIsLowerForWiderFeetAndStancesAreNamed) {
+  const std::vector<Configuration> still{{{0, 1, 2, 3}}};
+  const Performance narrow(stance_piles(0.5), still), wide(stance_piles(0.9), still);
+  const double h_narrow = narrow.key(0, kHeadDancer).pelvis.z - 1.0;
+  const double h_wide = wide.key(0, kHeadDancer).pelvis.z - 1.0;
+  EXPECT_LT(h_wide, h_narrow - 0.02);
+  EXPECT_EQ(wide.key(0, kHeadDancer).stance, Stance::kHorse);
+
+  Piles bow = stance_piles(0.5);
+  bow[0].x += 0.5;  // head dancer's left foot forward
+  EXPECT_EQ(Performance(bow, still).key(0, kHeadDancer).stance, Stance::kBowLeft);
+  Piles high = stance_piles(0.5);
+  high[1].height += 0.4;
+  EXPECT_EQ(Performance(high, still).key(0, kHeadDancer).stance, Stance::kEmpty);
+  EXPECT_EQ(std::string(stance_name(Stance::kBowRight)), "bow-right");
+}
+
+TEST(Performance, AnchorsFollowTheDancers) {
+  const Performance& perf = competition();
+  for (double t : {0.0, 3.3, 7.7}) {
+    const DancerPoses p = perf.pose_at(t);
+    const Anchors& a = p.anchors;
+    const Transform& chest = p.world[0][kChest];
+    // The lion head sits in front of and above the head dancer's chest.
+    const Vec3 local = inverse(chest).apply(a.lion_head.translation);
+    EXPECT_GT(local.x, 0.2);
+    EXPECT_GT(local.z, 0.3);
+    EXPECT_EQ(a.head_left_shoulder, p.world[0][kLShoulder].translation);
+    EXPECT_EQ(a.tail_pelvis, p.world[1][kPelvis]);
+    // Grips on the head dancer's waist; the tail dancer's hands on them when within reach.
+    for (int side = 0; side < 2; ++side) {
+      const Vec3 g = inverse(p.world[0][kPelvis]).apply(a.grip[side]);
+      EXPECT_LT(g.x, 0.0) << "behind the waist";
+      const Vec3 hand = p.world[1][side == 0 ? kLHand : kRHand].translation;
+      EXPECT_NEAR(distance(hand, a.grip[side]), 0.0, p.grip_gap + 1e-9);
+    }
+    // The tail point is behind the tail dancer.
+    EXPECT_LT(inverse(a.tail_pelvis).apply(a.tail_point).x, 0.0);
+  }
+}
+
+TEST(Performance, ShotLengthFollowsThePlanAndRhythm) {
+  Rhythm r;
+  r.bpm = 120.0;
+  r.beats_per_step = 2.0;
+  const auto c = testing::plan_case(planner::LayoutKind::kGrid, 1);
+  const Performance perf(c.layout.piles, c.plan.configurations, r);
+  const double steps = double(c.plan.configurations.size() - 1);
+  EXPECT_DOUBLE_EQ(perf.duration(), (2.0 + 2.0 * steps + 2.0) * 0.5);
+  EXPECT_EQ(perf.frame_count(24.0), int(std::floor(perf.duration() * 24.0 + 1e-9)) + 1);
+  EXPECT_EQ(perf.actions().size(), perf.steps());
+  for (const Action& a : perf.actions()) {
+    EXPECT_LT(a.t_begin, a.t_lift);
+    EXPECT_LT(a.t_lift, a.t_land);
+    EXPECT_LT(a.t_land, a.t_end);
+    EXPECT_EQ(a.dancer, dancer_of_leg(a.leg));
+  }
+  EXPECT_EQ(frame_count(2.0, 24.0), 49);
+  Rhythm bad;
+  bad.bpm = 0.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+  bad = Rhythm{};
+  bad.exaggeration = 3.0;
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+}
+
+TEST(Performance, RejectsBadInput) {
+  const Piles piles = stance_piles(0.5);
+  EXPECT_THROW(Performance(piles, {}), std::invalid_argument);
+  EXPECT_THROW(Performance(piles, {{{0, 1, 2, 9}}}), std::invalid_argument);
+  // Two legs moved at once.
+  Piles more = piles;
+  more.push_back({2.0, 0.25, 1.0});
+  more.push_back({2.0, -0.25, 1.0});
+  EXPECT_THROW(Performance(more, {{{0, 1, 2, 3}}, {{4, 5, 2, 3}}}), std::invalid_argument);
+  EXPECT_THROW(Performance(more, {{{0, 1, 2, 3}}, {{0, 1, 2, 3}}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liondance::anim

@@ -1,0 +1,181 @@
+// `liondance animate` and `liondance assets`, run as a user would: exit codes, outputs, and
+// bad shot fields reported with file, JSON pointer and line.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "animate_cli_test_XXXXXX").string();
+    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
+    path_ = pattern;
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+Result run(const fs::path& cwd, const std::vector<std::string>& args) {
+  const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
+  std::vector<std::string> storage{LIONDANCE_BINARY};
+  storage.insert(storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : storage)
+    argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = fork();
+  if (pid == 0) {
+    int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
+    dup2(out, STDOUT_FILENO);
+    dup2(err, STDERR_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Result r;
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid) return r;
+  if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
+  r.out = read_file(out_path);
+  r.err = read_file(err_path);
+  return r;
+}
+
+std::string describe(const Result& r) {
+  return "exit " + std::to_string(r.code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+// A 2 x 6 grid, 0.5 m apart; the lion walks two columns. Line 5 holds the lion's extras.
+std::string shot(const std::string& lion_extra = "") {
+  std::string piles;
+  for (int c = 0; c < 6; ++c)
+    for (int r = 0; r < 2; ++r)
+      piles += std::string(piles.empty() ? "" : ", ") + "{\"x\": " + std::to_string(0.5 * c) +
+               ", \"y\": " + std::to_string(0.5 * r) + ", \"height\": 1.2}";
+  return "{\n  \"piles\": [" + piles +
+         "],\n"
+         "  \"lion\": {\n"
+         "    \"start\": [5, 4, 1, 0], \"goal\": [9, 8, 5, 4]" +
+         lion_extra + "\n  }\n}\n";
+}
+
+TEST(CliAnimate, WritesGlbReportAndContactSheet) {
+  TempDir dir;
+  std::ofstream(dir / "shot.json") << shot();
+  Result r = run(dir.path(), {"animate", "shot.json", "--glb", "shot.glb", "--contact-sheet",
+                              "sheet.png", "--sheet-frames", "3", "--fps", "12"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const std::string glb = read_file(dir / "shot.glb");
+  ASSERT_GT(glb.size(), 1000u);
+  EXPECT_EQ(glb.substr(0, 4), "glTF");
+  const std::string png = read_file(dir / "sheet.png");
+  ASSERT_GT(png.size(), 100u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+
+  r = run(dir.path(), {"animate", "shot.json", "--json", "--fps", "12"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("fps"), 12.0);
+  EXPECT_GT(j.at("frames").get<int>(), 10);
+  const double stretch = j.at("costume_stretch").at("max_ratio").get<double>();
+  EXPECT_GT(stretch, 1.0);
+  EXPECT_LT(stretch, 2.5);
+  EXPECT_TRUE(j.at("quality").contains("planted_slide_mm"));
+
+  r = run(dir.path(), {"animate", "shot.json", "--report", "--fps", "12"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "cloth stretch max")) << r.out;
+  EXPECT_TRUE(contains(r.out, "planted foot slide")) << r.out;
+}
+
+TEST(CliAnimate, BadFieldsExit2WithFilePointerAndLine) {
+  TempDir dir;
+  struct Case {
+    std::string extra, expect;
+  } cases[] = {
+      {",\n    \"rhythm\": {\"bpm\": 0}", "shot.json:5: /lion/rhythm/bpm"},
+      {",\n    \"rhythm\": {\"exaggeration\": 2.5}", "shot.json:5: /lion/rhythm/exaggeration"},
+      {",\n    \"characters\": {\"costume\": \"missing.glb\"}",
+       "shot.json:5: /lion/characters/costume: character asset not found"},
+      {",\n    \"characters\": {\"dancer\": {\"asset\": \"bad.glb\"}}",
+       "shot.json:5: /lion/characters/dancer/asset"},
+      {",\n    \"characters\": {\"dancer\": {\"asset\": \"dancer.glb\", \"joint_map\": "
+       "{\"pelvis\": \"nose\"}}}",
+       "shot.json:5: /lion/characters/dancer/asset"},
+  };
+  std::ofstream(dir / "bad.glb") << "not a gltf file";
+  Result made = run(dir.path(), {"assets", "--out", "."});
+  ASSERT_EQ(made.code, 0) << describe(made);
+  for (const Case& c : cases) {
+    std::ofstream(dir / "shot.json") << shot(c.extra);
+    Result r = run(dir.path(), {"animate", "shot.json"});
+    EXPECT_EQ(r.code, 2) << describe(r);
+    EXPECT_TRUE(contains(r.err, c.expect)) << c.expect << "\n" << describe(r);
+  }
+  std::ofstream(dir / "shot.json") << shot();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"animate", "shot.json", "--fps", "0"},
+        std::vector<std::string>{"animate", "shot.json", "--interpolation", "step"},
+        std::vector<std::string>{"animate", "missing.json"}}) {
+    Result r = run(dir.path(), args);
+    EXPECT_EQ(r.code, 2) << describe(r);
+  }
+}
+
+TEST(CliAnimate, UserCharacterWithJointMap) {
+  TempDir dir;
+  Result made = run(dir.path(), {"assets", "--out", "."});
+  ASSERT_EQ(made.code, 0) << describe(made);
+  // The generated dancer, mapped explicitly (identity map) for both dancers.
+  std::ofstream(dir / "shot.json") << shot(
+      ",\n    \"characters\": {\"dancer\": {\"asset\": \"dancer.glb\", \"joint_map\": "
+      "{\"pelvis\": \"pelvis\", \"l_knee\": \"l_knee\"}}}");
+  Result r = run(dir.path(), {"animate", "shot.json", "--fps", "6", "--glb", "user.glb"});
+  EXPECT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(fs::exists(dir / "user.glb"));
+}
+
+TEST(CliAssets, WritesBothAssets) {
+  TempDir dir;
+  Result r = run(dir.path(), {"assets", "--out", "assets"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_EQ(read_file(dir / "assets" / "dancer.glb").substr(0, 4), "glTF");
+  EXPECT_EQ(read_file(dir / "assets" / "lion_costume.glb").substr(0, 4), "glTF");
+}
+
+}  // namespace
