@@ -14,6 +14,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/det_math.h"
+
 namespace liondance::anim {
 
 inline constexpr double kPi = 3.14159265358979323846;
@@ -80,30 +82,8 @@ inline double horizontal_distance(Vec3 a, Vec3 b) {
 
 // Portable trigonometry ----------------------------------------------------------------------
 
-// Range reduction to [-pi/2, pi/2], then Taylor to x^19 (error < 1e-13).
-inline double det_sin(double x) {
-  const double two_pi = 2.0 * kPi;
-  x -= two_pi * std::floor(x / two_pi + 0.5);
-  if (x > 0.5 * kPi) x = kPi - x;
-  if (x < -0.5 * kPi) x = -kPi - x;
-  const double x2 = x * x;
-  const double c[] = {1.0 / 355687428096000.0,
-                      -1.0 / 1307674368000.0,
-                      1.0 / 6227020800.0,
-                      -1.0 / 39916800.0,
-                      1.0 / 362880.0,
-                      -1.0 / 5040.0,
-                      1.0 / 120.0,
-                      -1.0 / 6.0,
-                      1.0};
-  double p = -1.0 / 121645100408832000.0;
-  for (double ci : c)
-    p = p * x2 + ci;
-  return p * x;
-}
-inline double det_cos(double x) {
-  return det_sin(x + 0.5 * kPi);
-}
+using liondance::det_cos;  // core/det_math.h
+using liondance::det_sin;
 // atan for any x: two half-angle reductions atan(x) = 2 atan(x / (1 + sqrt(1 + x^2))) bring
 // |x| <= 1 below tan(pi/16) ~ 0.2, then the odd Taylor series to x^25 (error < 1e-17).
 inline double det_atan(double x) {

@@ -74,6 +74,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/det_math.h"
 #include "planner/legality.h"
 #include "planner/search.h"
 
@@ -165,34 +166,6 @@ std::uint64_t attempt_seed(LayoutKind kind, std::uint64_t seed, int attempt) {
   std::uint64_t a = splitmix64(s);
   s = a ^ std::uint64_t(attempt) * 0xd1b54a32d192ed03ull;
   return splitmix64(s);
-}
-
-// Deterministic sine: libm's sin may differ in the last bit between C libraries, which would
-// change the piles. Range reduction, then the Taylor series to x^19 (error < 1e-13 on
-// [-pi/2, pi/2]); plenty for placing poles.
-double det_sin(double x) {
-  const double two_pi = 2.0 * kPi;
-  x -= two_pi * std::floor(x / two_pi + 0.5);  // [-pi, pi]
-  if (x > 0.5 * kPi) x = kPi - x;
-  if (x < -0.5 * kPi) x = -kPi - x;
-  const double x2 = x * x;
-  // Horner in x^2 over (-1)^k / (2k + 1)!, k = 9 down to 0.
-  const double c[] = {1.0 / 355687428096000.0,
-                      -1.0 / 1307674368000.0,
-                      1.0 / 6227020800.0,
-                      -1.0 / 39916800.0,
-                      1.0 / 362880.0,
-                      -1.0 / 5040.0,
-                      1.0 / 120.0,
-                      -1.0 / 6.0,
-                      1.0};
-  double p = -1.0 / 121645100408832000.0;
-  for (double ci : c)
-    p = p * x2 + ci;
-  return p * x;
-}
-double det_cos(double x) {
-  return det_sin(x + 0.5 * kPi);
 }
 
 // Smooth height field: a weighted sum of plane waves, in [-1, 1].

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "render/renderer.h"
+#include "tests/render/temp_dir.h"
 
 namespace liondance::render {
 namespace {
@@ -21,16 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kConfig = fs::path(LIONDANCE_SOURCE_DIR) / "render" / "ocio" / "config.ocio";
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "envmap_test_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
-    path = pattern;
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 // A width x height float EXR filled with one RGB value, tagged with `space` when not empty.
 fs::path write_map(const fs::path& file, int width, int height, std::array<float, 3> rgb,

@@ -2,6 +2,7 @@
 // ACEScg), data textures unchanged, filtering by footprint, wrapping, and missing files.
 
 #include "render/oiio_texture.h"
+#include "tests/render/temp_dir.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -20,16 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kConfig = fs::path(LIONDANCE_SOURCE_DIR) / "render" / "ocio" / "config.ocio";
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "oiio_texture_test_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
-    path = pattern;
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 // Writes an 8-bit RGB PNG whose pixel (x, y) is colour(x, y).
 template <class F>

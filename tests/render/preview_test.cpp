@@ -2,6 +2,7 @@
 // OpenImageIO reads back with the expected code values.
 
 #include "render/preview.h"
+#include "tests/render/temp_dir.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -18,16 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kConfig = fs::path(LIONDANCE_SOURCE_DIR) / "render" / "ocio" / "config.ocio";
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "preview_test_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
-    path = pattern;
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 std::vector<unsigned char> read_rgb8(const fs::path& file, int& width, int& height) {
   auto in = OIIO::ImageInput::open(file.string());
