@@ -1,19 +1,11 @@
 #include "anim/asset_io.h"
 
-#include <tiny_gltf.h>
-
-#include <stdexcept>
+#include "anim/gltf_builder.h"
 
 namespace liondance::anim {
 
 AssetSummary inspect_asset(const std::filesystem::path& path) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string err, warn;
-  const bool binary = path.extension() == ".glb";
-  bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                   : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
-  if (!ok) throw std::runtime_error(path.string() + ": not a readable glTF asset: " + err);
+  const tinygltf::Model model = detail::load_model(path);
   return {int(model.meshes.size()), int(model.nodes.size()), int(model.skins.size()),
           int(model.animations.size()), int(model.materials.size())};
 }

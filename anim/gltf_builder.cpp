@@ -296,4 +296,15 @@ std::vector<std::uint32_t> read_uints(const tinygltf::Model& model, int index, i
   return out;
 }
 
+tinygltf::Model load_model(const std::filesystem::path& path) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool binary = path.extension() == ".glb";
+  const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                         : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+  if (!ok) throw std::runtime_error(path.string() + ": not a readable glTF asset: " + err);
+  return model;
+}
+
 }  // namespace liondance::anim::detail

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -65,5 +66,8 @@ class GltfBuilder {
 // `components` a element. Throws std::runtime_error on a malformed accessor.
 std::vector<float> read_floats(const tinygltf::Model& model, int index, int components);
 std::vector<std::uint32_t> read_uints(const tinygltf::Model& model, int index, int components);
+
+// Loads a .glb (binary) or .gltf file. Throws std::runtime_error naming the file.
+tinygltf::Model load_model(const std::filesystem::path& path);
 
 }  // namespace liondance::anim::detail

@@ -303,14 +303,7 @@ CharacterAsset from_model(const tinygltf::Model& model, const std::string& name)
 }  // namespace
 
 CharacterAsset read_character(const std::filesystem::path& path) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string err, warn;
-  const bool binary = path.extension() == ".glb";
-  bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                   : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
-  if (!ok) throw std::runtime_error(path.string() + ": not a readable glTF asset: " + err);
-  return from_model(model, path.string());
+  return from_model(detail::load_model(path), path.string());
 }
 
 CharacterAsset read_character_glb_bytes(const std::string& bytes, const std::string& name) {

@@ -1,9 +1,6 @@
 // Runs the real `liondance` binary in temporary directories and checks exit codes and output.
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -15,78 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/cli_runner.h"
+
 namespace {
 
-namespace fs = std::filesystem;
+using namespace liondance::cli_test;
 using nlohmann::json;
-
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "cli_test_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
-    path_ = pattern;
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-struct Result {
-  int code = -1;  // exit status; -1 when killed by a signal or not started
-  std::string out;
-  std::string err;
-};
-
-// fork + exec (no shell, so no quoting), stdout and stderr into files beside the work dir.
-Result run(const fs::path& cwd, const std::vector<std::string>& args) {
-  const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
-  std::vector<std::string> argv_storage{LIONDANCE_BINARY};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_storage)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  pid_t pid = fork();
-  if (pid == 0) {
-    int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
-    dup2(out, STDOUT_FILENO);
-    dup2(err, STDERR_FILENO);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  Result r;
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) != pid) return r;
-  if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
-  r.out = read_file(out_path);
-  r.err = read_file(err_path);
-  fs::remove(out_path);
-  fs::remove(err_path);
-  return r;
-}
-
-std::string describe(const Result& r) {
-  return "exit " + std::to_string(r.code) + "\n--- stdout\n" + r.out + "--- stderr\n" + r.err;
-}
 
 struct P {
   double x, y, height;
@@ -143,10 +74,6 @@ std::string replace_once(std::string text, const std::string& from, const std::s
   EXPECT_NE(at, std::string::npos) << "missing in test input: " << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
   return text;
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
 }
 
 // --- bad input: exit 2, and stderr names the file, the line and the field ---
