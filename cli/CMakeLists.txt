@@ -5,12 +5,13 @@ add_executable(liondance
   main.cpp
   piles_command.cpp
   plan_command.cpp
+  render_command.cpp
   render_gltf_command.cpp
   version_command.cpp
 )
 target_include_directories(liondance PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(liondance PRIVATE LIONDANCE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(liondance PRIVATE
-  liondance::shot liondance::planner liondance::anim liondance::render CLI11::CLI11
-  nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO)
+  liondance::shot liondance::pipeline liondance::planner liondance::anim liondance::render
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO)
 liondance_target_defaults(liondance)

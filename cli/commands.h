@@ -24,5 +24,6 @@ Runner add_version_command(CLI::App& app);
 Runner add_render_gltf_command(CLI::App& app);
 Runner add_assets_command(CLI::App& app);
 Runner add_animate_command(CLI::App& app);
+Runner add_render_command(CLI::App& app);
 
 }  // namespace liondance::cli

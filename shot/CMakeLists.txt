@@ -1,6 +1,7 @@
 # Reading shot files into the stages' inputs (JSON with line numbers for every error).
 add_library(liondance_shot
   json_source.cpp
+  look.cpp
   shot.cpp
 )
 add_library(liondance::shot ALIAS liondance_shot)

@@ -14,7 +14,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planner/layout.h"
+#include "shot/field_reader.h"
 #include "shot/json_source.h"
+#include "shot/look.h"
 
 namespace liondance::shot {
 
@@ -42,30 +45,72 @@ namespace {
 
 using detail::JsonValue;
 using detail::pointer_append;
-using Kind = JsonValue::Kind;
 
 std::string plural(std::size_t n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
 // Turns the line-annotated JSON tree into a PlannerInput; every failure names the field.
-class Reader {
+class Reader : public detail::FieldReader {
  public:
-  explicit Reader(const std::string& file) : file_(file) {}
+  explicit Reader(const std::string& file) : FieldReader(file) {}
 
+  // Piles explicitly, or a generated layout (which also gives the start and goal, unless
+  // the lion section names its own).
   PlannerInput read(const JsonValue& root) {
     expect(root, Kind::kObject, "");
     PlannerInput input;
-    input.piles = read_piles(member(root, "", "piles"), "/piles");
-    const JsonValue& lion = member(root, "", "lion");
-    expect(lion, Kind::kObject, "/lion");
-    input.start = read_configuration(member(lion, "/lion", "start"), "/lion/start", input.piles);
-    input.goal = read_configuration(member(lion, "/lion", "goal"), "/lion/goal", input.piles);
-    if (const JsonValue* limits = lion.find("limits"))
-      input.limits = read_limits(*limits, "/lion/limits");
-    if (const JsonValue* costs = lion.find("costs"))
-      input.costs = read_costs(*costs, "/lion/costs");
+    const JsonValue* layout = root.find("layout");
+    const JsonValue* lion = root.find("lion");
+    if (lion) expect(*lion, Kind::kObject, "/lion");
+    if (lion)
+      if (const JsonValue* limits = lion->find("limits"))
+        input.limits = read_limits(*limits, "/lion/limits");
+    if (lion)
+      if (const JsonValue* costs = lion->find("costs"))
+        input.costs = read_costs(*costs, "/lion/costs");
+    if (layout && root.find("piles"))
+      fail("/layout", layout->line, "give either piles or layout, not both");
+    if (layout) {
+      const planner::Layout generated = read_layout(*layout, "/layout", input.limits);
+      input.piles = generated.piles;
+      input.start = generated.start;
+      input.goal = generated.goal;
+    } else {
+      input.piles = read_piles(member(root, "", "piles"), "/piles");
+      if (!lion) member(root, "", "lion");
+    }
+    if (lion && (!layout || lion->find("start")))
+      input.start = read_configuration(member(*lion, "/lion", "start"), "/lion/start", input.piles);
+    if (lion && (!layout || lion->find("goal")))
+      input.goal = read_configuration(member(*lion, "/lion", "goal"), "/lion/goal", input.piles);
     return input;
+  }
+
+  planner::Layout read_layout(const JsonValue& v, const std::string& pointer,
+                              const planner::Limits& limits) const {
+    expect(v, Kind::kObject, pointer);
+    only<4>(v, pointer, {"kind", "seed", "count", "tall"});
+    planner::LayoutOptions options;
+    if (const JsonValue* kind = v.find("kind")) {
+      const std::string& name = string(*kind, pointer + "/kind");
+      auto k = planner::layout_from_name(name);
+      if (!k)
+        fail(pointer + "/kind", kind->line,
+             "unknown layout \"" + name + "\" (use competition, grid, quincunx or random)");
+      options.kind = *k;
+    }
+    if (const JsonValue* seed = v.find("seed"))
+      options.seed = std::uint64_t(integer_in(*seed, pointer + "/seed", 0, 2147483647));
+    if (const JsonValue* count = v.find("count"))
+      options.count = integer_in(*count, pointer + "/count", 1, 100000);
+    if (const JsonValue* tall = v.find("tall"))
+      options.tall = integer_in(*tall, pointer + "/tall", 0, 64);
+    try {
+      return planner::generate_layout(options, limits);
+    } catch (const std::exception& e) {
+      fail(pointer, v.line, e.what());
+    }
   }
 
   // lion.rhythm, lion.characters and fps; every field optional.
@@ -84,46 +129,7 @@ class Reader {
     return a;
   }
 
-  [[noreturn]] void fail(const std::string& pointer, int line, const std::string& problem) const {
-    throw ShotError(file_, pointer, line, problem);
-  }
-
  private:
-  void expect(const JsonValue& v, Kind kind, const std::string& pointer) const {
-    if (v.kind != kind)
-      fail(pointer, v.line,
-           std::string("expected ") + detail::kind_name(kind) + ", got " +
-               detail::kind_name(v.kind));
-  }
-
-  // A missing field has no line of its own: report the object that should hold it.
-  const JsonValue& member(const JsonValue& object, const std::string& pointer,
-                          std::string_view key) const {
-    const JsonValue* v = object.find(key);
-    if (!v)
-      fail(pointer_append(pointer, key), object.line,
-           "missing required field \"" + std::string(key) + "\"");
-    return *v;
-  }
-
-  double finite_number(const JsonValue& v, const std::string& pointer) const {
-    expect(v, Kind::kNumber, pointer);
-    if (!std::isfinite(v.number)) fail(pointer, v.line, "expected a finite number, got " + v.text);
-    return v.number;
-  }
-
-  double positive_number(const JsonValue& v, const std::string& pointer) const {
-    double x = finite_number(v, pointer);
-    if (!(x > 0)) fail(pointer, v.line, "expected a positive number, got " + v.text);
-    return x;
-  }
-
-  double non_negative_number(const JsonValue& v, const std::string& pointer) const {
-    double x = finite_number(v, pointer);
-    if (!(x >= 0)) fail(pointer, v.line, "expected a non-negative number, got " + v.text);
-    return x;
-  }
-
   planner::Piles read_piles(const JsonValue& v, const std::string& pointer) const {
     expect(v, Kind::kArray, pointer);
     if (v.elements.empty()) fail(pointer, v.line, "expected at least one pile");
@@ -365,14 +371,6 @@ class Reader {
     }
     return out;
   }
-
-  static std::string number_text(double x) {
-    char buf[64];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-    return ec == std::errc() ? std::string(buf, end) : std::string("?");
-  }
-
-  const std::string& file_;
 };
 
 }  // namespace
@@ -389,6 +387,7 @@ Shot parse_shot(const std::string& text, const std::string& file) {
   Reader reader(file);
   shot.planner = reader.read(root);
   shot.animation = reader.read_animation(root);
+  detail::read_look(root, shot);
   return shot;
 }
 

@@ -1,12 +1,16 @@
 #pragma once
 // The shot file: what a user writes, read into the value structs each stage takes.
-// This issue's part is the planner's input (piles, lion start/goal/limits); later stages add
-// their sections. Extra fields are allowed.
+// Sections: piles or layout, lion (planner, rhythm, characters), fps, camera, lighting, render,
+// output (docs/shot.md, scenes/shot.schema.json). Unknown top-level fields are allowed;
+// unknown fields inside camera, lighting, render and output are errors.
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "anim/rhythm.h"
 #include "planner/configuration.h"
@@ -55,10 +59,88 @@ struct AnimationInput {
   std::map<std::string, CharacterInput> characters;
 };
 
+// The camera (world z up, metres, like the planner's piles). A follow camera keeps the lion's
+// centre framed from `distance` away at `azimuth_degrees` round it (0 = looking along +x,
+// measured from the lion's path direction when `relative` is set) and `height` above it,
+// smoothed over `smoothing_seconds` so the frame does not jitter with each step.
+struct CameraInput {
+  enum class Mode { kFollow, kFixed };
+  Mode mode = Mode::kFollow;
+  std::array<double, 3> position{-4.0, -6.0, 3.5};  // kFixed
+  std::array<double, 3> look_at{2.5, 0.0, 2.0};     // kFixed
+  double distance = 7.5;                            // kFollow
+  double height = 1.0;                              // kFollow, above the lion's centre
+  double azimuth_degrees = -65.0;                   // kFollow
+  double smoothing_seconds = 1.5;                   // kFollow
+  double focal_length_mm = 35.0;
+  double sensor_height_mm = 24.0;
+  double f_stop = 0.0;          // 0: pinhole
+  double focus_distance = 0.0;  // 0: focus on the lion
+};
+
+struct SunInput {
+  bool enabled = true;
+  double elevation_degrees = 22.0;
+  double azimuth_degrees = 235.0;  // compass-like: 0 = +x, 90 = +y
+  double irradiance = 5.0;         // W/m^2-ish scale of the renderer's units, facing the sun
+  std::array<double, 3> colour{1.0, 0.80, 0.58};
+  double angular_diameter_degrees = 0.53;
+};
+
+struct SkyInput {
+  enum class Type { kGradient, kUniform, kImage, kNone };
+  Type type = Type::kGradient;
+  std::array<double, 3> zenith{0.16, 0.26, 0.50};
+  std::array<double, 3> horizon{0.62, 0.55, 0.50};
+  std::array<double, 3> ground{0.22, 0.18, 0.14};
+  std::array<double, 3> colour{0.5, 0.5, 0.5};  // kUniform
+  double intensity = 1.0;
+  std::string image;  // kImage: a lat-long HDR (EXR), relative to the shot file
+  double rotation_degrees = 0.0;
+  std::string pointer;  // where the image was given
+  int line = 0;
+};
+
+struct LightingInput {
+  SunInput sun;
+  SkyInput sky;
+  std::array<double, 3> ground_colour{0.30, 0.26, 0.22};  // the floor under the poles
+};
+
+struct RenderInput {
+  int width = 640;
+  int height = 360;
+  int spp = 16;
+  int bounces = 6;
+  std::vector<std::string> aovs{"albedo", "N", "Z", "variance", "samples"};
+  double shutter = 0.5;  // open fraction of the frame interval, centred on the frame's time
+  int motion_steps = 2;  // skinned meshes per frame across the shutter (1 = no motion blur)
+  std::uint32_t seed = 0;
+  bool half = true;
+  std::string compression = "zip";
+  int threads = 0;
+};
+
+struct OutputInput {
+  // "<shot>" is the shot file's name without .json; "####" the zero-padded frame number.
+  std::string pattern = "renders/<shot>.####.exr";
+  std::string frames;  // a frame list ("1-48"); empty = the whole performance
+  std::string frames_pointer = "/output/frames";  // where it was given, and its line
+  int frames_line = 0;
+  int start_frame = 1;        // the performance's first frame number
+  std::string colour_config;  // an OCIO config; empty = $OCIO, else the project's
+  std::string display;        // preview display/view (empty = the config's defaults)
+  std::string view;
+};
+
 struct Shot {
   std::string file;  // where it was read from, for messages
   PlannerInput planner;
   AnimationInput animation;
+  CameraInput camera;
+  LightingInput lighting;
+  RenderInput render;
+  OutputInput output;
 
   // A path from the shot file, resolved against the shot file's folder.
   std::filesystem::path resolve(const std::string& path) const;

@@ -1,8 +1,9 @@
 include(GoogleTest)
 
-# liondance_test(name SOURCES... LIBS ...): one GoogleTest binary per module, in CTest.
+# liondance_test(name SOURCES... LIBS ... [PREFIX p]): one GoogleTest binary per module, in
+# CTest; PREFIX goes before each test's name (so `ctest -R p` selects the module).
 function(liondance_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "PREFIX" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
@@ -10,7 +11,7 @@ function(liondance_test name)
     LIONDANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LIONDANCE_BINARY="$<TARGET_FILE:liondance>")
   liondance_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_PREFIX}")
 endfunction()
 
 add_subdirectory(core)
@@ -19,5 +20,6 @@ add_subdirectory(shot)
 add_subdirectory(cli)
 add_subdirectory(render)
 add_subdirectory(anim)
+add_subdirectory(pipeline)
 
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)

@@ -56,8 +56,9 @@ struct Result {
   std::string err;
 };
 
-// `liondance ARGS...` with `cwd` as the working directory.
-inline Result run(const fs::path& cwd, const std::vector<std::string>& args) {
+// Starts `liondance ARGS...` in `cwd` without waiting; stdout and stderr go to
+// cwd/.stdout and cwd/.stderr. Returns the child's pid (or -1).
+inline pid_t start(const fs::path& cwd, const std::vector<std::string>& args) {
   const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
   std::vector<std::string> argv_storage{LIONDANCE_BINARY};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
@@ -76,6 +77,13 @@ inline Result run(const fs::path& cwd, const std::vector<std::string>& args) {
     execv(argv[0], argv.data());
     _exit(127);
   }
+  return pid;
+}
+
+// `liondance ARGS...` with `cwd` as the working directory.
+inline Result run(const fs::path& cwd, const std::vector<std::string>& args) {
+  const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
+  const pid_t pid = start(cwd, args);
   Result r;
   int status = 0;
   if (pid < 0 || waitpid(pid, &status, 0) != pid) return r;

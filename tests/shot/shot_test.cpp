@@ -124,7 +124,7 @@ TEST(ParseShot, PartialLimitsKeepTheOtherDefaults) {
 
 TEST(ParseShot, AcceptsExtraFieldsAnywhere) {
   std::string text =
-      edit(R"("piles": [)", R"("title": "Figure 8", "render": {"spp": [1, 2.5, null, true]},
+      edit(R"("piles": [)", R"("title": "Figure 8", "pipeline_notes": {"spp": [1, 2.5, null, true]},
   "piles": [)");
   text =
       edit(R"("height": 1.0},)", R"("height": 1.0, "colour": "red\u00e9\ud83d\ude00\n"},)", text);

@@ -1,0 +1,319 @@
+// liondance render SHOT.json: plans (once, cached), animates and renders the shot's frames to
+// a colour-managed EXR sequence, then a preview movie and a contact sheet.
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include "cli/commands.h"
+#include "cli/number_arg.h"
+#include "pipeline/frame_check.h"
+#include "pipeline/frame_list.h"
+#include "pipeline/plan_cache.h"
+#include "pipeline/production.h"
+#include "pipeline/review.h"
+#include "render/colour.h"
+#include "render/exr_output.h"
+#include "render/film_output.h"
+#include "render/preview.h"
+#include "render/progress.h"
+#include "render/renderer.h"
+#include "shot/shot.h"
+
+namespace liondance::cli {
+
+namespace {
+
+struct RenderArgs {
+  std::string shot;
+  std::string frames;
+  std::string threads = "0";
+  std::string spp;
+  std::string output;
+  bool resume = false;
+  bool preview = false;
+  bool no_preview = false;
+  bool quiet = false;
+  std::string log;
+};
+
+int bad_input(const std::string& message) {
+  std::cerr << "liondance render: " << message << "\n";
+  return kExitBadInput;
+}
+
+double peak_memory_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// The layers the shot asks for: the beauty always, then its AOVs.
+std::vector<render::ImageLayer> chosen_layers(const render::Film& film, const shot::Shot& shot) {
+  std::vector<render::ImageLayer> all = render::exr_layers(film, shot.render.half), out;
+  for (render::ImageLayer& l : all) {
+    const bool wanted =
+        l.name.empty() || std::find(shot.render.aovs.begin(), shot.render.aovs.end(), l.name) !=
+                              shot.render.aovs.end();
+    if (wanted) out.push_back(l);
+  }
+  return out;
+}
+
+// Channels a complete frame of this shot has (for --resume).
+std::vector<std::string> expected_channels(const shot::Shot& shot) {
+  std::vector<std::string> c{"R", "G", "B", "A"};
+  for (const std::string& a : shot.render.aovs) {
+    if (a == "Z") c.push_back("Z");
+    if (a == "albedo") c.push_back("albedo.R");
+    if (a == "N") c.push_back("N.X");
+    if (a == "P") c.push_back("P.X");
+    if (a == "variance") c.push_back("variance.R");
+    if (a == "samples") c.push_back("samples.Y");
+  }
+  return c;
+}
+
+// A preview from a frame already on disk (a resumed frame whose PNG is missing).
+void preview_from_exr(const std::filesystem::path& exr, const std::filesystem::path& png,
+                      const render::ColourConfig& colour, const render::PreviewView& view) {
+  OIIO::ImageBuf img(exr.string());
+  if (!img.read(0, 0, 0, 4, true, OIIO::TypeDesc::FLOAT))
+    throw std::runtime_error(exr.string() + ": " + img.geterror());
+  const OIIO::ImageSpec& spec = img.spec();
+  std::vector<float> px(std::size_t(spec.width) * spec.height * 4);
+  img.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT,
+                 px.data());
+  render::write_preview(png, spec.width, spec.height, 4, px.data(), colour, colour.working_space(),
+                        view);
+}
+
+int run_render(const RenderArgs& args) {
+  std::optional<std::uint64_t> threads = parse_count(args.threads);
+  if (!threads || *threads > 4096)
+    return bad_input("--threads must be in 0..4096, got '" + args.threads + "'");
+  shot::Shot shot;
+  try {
+    shot = shot::load_shot(args.shot);
+  } catch (const shot::ShotError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!args.spp.empty()) {
+    std::optional<std::uint64_t> spp = parse_count(args.spp);
+    if (!spp || *spp < 1 || *spp > (1u << 20))
+      return bad_input("--spp must be a whole number >= 1, got '" + args.spp + "'");
+    shot.render.spp = int(*spp);
+  }
+  if (!args.output.empty()) {
+    if (args.output.find('#') == std::string::npos ||
+        std::filesystem::path(args.output).extension() != ".exr")
+      return bad_input("--output must be a pattern with #### ending in .exr, got '" + args.output +
+                       "'");
+    shot.output.pattern = args.output;
+  }
+  const std::string frame_text = !args.frames.empty() ? args.frames : shot.output.frames;
+  std::vector<int> frames;
+  if (!frame_text.empty()) {
+    try {
+      frames = pipeline::parse_frame_list(frame_text);
+    } catch (const pipeline::FrameListError& e) {
+      if (args.frames.empty())
+        std::cerr << shot::ShotError(shot.file, shot.output.frames_pointer, shot.output.frames_line,
+                                     e.what())
+                         .what()
+                  << "\n";
+      else
+        std::cerr << "liondance render: --frames: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  auto compression = render::parse_compression(shot.render.compression);
+
+  // Plan (cached beside the frames), animate, bind.
+  const std::filesystem::path first_path =
+      pipeline::expand_pattern(shot.output.pattern, pipeline::shot_name(shot.file), 0);
+  const std::filesystem::path out_dir =
+      first_path.parent_path().empty() ? "." : first_path.parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return bad_input("cannot create the output folder " + out_dir.string());
+  std::unique_ptr<pipeline::Production> production;
+  try {
+    production = std::make_unique<pipeline::Production>(shot, out_dir / ".liondance-cache");
+  } catch (const shot::ShotError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const pipeline::ProductionError& e) {
+    std::cerr << "liondance render: " << e.what() << "\n";
+    return e.exit_code;
+  }
+  const pipeline::Production& prod = *production;
+  if (frames.empty()) frames = prod.all_frames();
+  const render::ColourConfig& colour = prod.colour();
+  const render::PreviewView view{shot.output.display, shot.output.view};
+  const bool previews = !args.no_preview && (args.preview || frames.size() > 1);
+
+  const std::filesystem::path log_path =
+      !args.log.empty() ? std::filesystem::path(args.log)
+                        : out_dir / (pipeline::shot_name(shot.file) + ".render.jsonl");
+  std::ofstream log(log_path, std::ios::app);
+  if (!log) return bad_input("cannot open the log " + log_path.string());
+  const std::vector<std::string> channels = expected_channels(shot);
+  if (!args.quiet)
+    std::cerr << fmt::format("liondance render: {}: {} steps, {:.2f} s, plan {}; {} frames ({})\n",
+                             shot.file, prod.steps(), prod.duration(),
+                             prod.plan_from_cache() ? "from cache" : "computed", frames.size(),
+                             pipeline::format_frame_list(frames));
+
+  const auto range_start = std::chrono::steady_clock::now();
+  double rendered_seconds = 0;
+  int rendered = 0, skipped = 0;
+  std::vector<std::filesystem::path> preview_files;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const int frame = frames[i];
+    const std::filesystem::path path = prod.frame_path(frame);
+    const std::filesystem::path png = pipeline::preview_path(path);
+    if (args.resume) {
+      const pipeline::FrameCheck check =
+          pipeline::check_frame(path, shot.render.width, shot.render.height, channels);
+      if (check.ok) {
+        ++skipped;
+        log << nlohmann::json{{"frame", frame}, {"file", path.string()}, {"status", "complete"}}
+                   .dump()
+            << "\n";
+        if (previews) {
+          if (!std::filesystem::exists(png)) {
+            std::filesystem::create_directories(png.parent_path());
+            preview_from_exr(path, png, colour, view);
+          }
+          preview_files.push_back(png);
+        }
+        if (!args.quiet) std::cerr << fmt::format("frame {}: complete, skipped\n", frame);
+        continue;
+      }
+      if (check.problem != "missing" && !args.quiet)
+        std::cerr << fmt::format("frame {}: {} ({}), rendering again\n", frame, path.string(),
+                                 check.problem);
+    }
+    std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::Scene scene = prod.scene(frame);
+    const render::RenderSettings settings = prod.settings(frame, int(*threads));
+    // A fresh Renderer per frame: a refitted BVH could order equal hits differently from a
+    // freshly built one, and a frame alone must equal the same frame in a range.
+    render::Renderer renderer;
+    std::unique_ptr<render::ProgressReporter> progress;
+    if (!args.quiet) {
+      const double mean = rendered > 0 ? rendered_seconds / rendered : -1;
+      const double left = mean < 0 ? -1 : mean * double(frames.size() - i);
+      progress = std::make_unique<render::ProgressReporter>(
+          stderr, fmt::format("frame {} ({}/{}, range ETA {})", frame, i + 1, frames.size(),
+                              render::format_duration(left)));
+    }
+    const render::RenderResult result =
+        renderer.render(scene, settings, [&](std::uint64_t done, std::uint64_t total) {
+          if (progress) progress->update(done, total);
+        });
+    if (progress) progress->finish();
+
+    render::ExrMetadata metadata;
+    metadata.colour_space = colour.working_space();
+    metadata.chromaticities = colour.chromaticities(colour.working_space());
+    metadata.camera = render::exr_camera(scene.camera, settings.width, settings.height);
+    metadata.samples_per_pixel = settings.spp;
+    metadata.render_seconds = result.stats.build_seconds + result.stats.render_seconds;
+    metadata.frame = frame;
+    metadata.strings = {{"liondance:shot", std::filesystem::path(shot.file).filename().string()},
+                        {"liondance:planKey", pipeline::plan_key(shot.planner)},
+                        {"liondance:ocioConfig", colour.source()}};
+    render::write_exr(path, settings.width, settings.height, chosen_layers(result.film, shot),
+                      metadata, *compression);
+    if (previews) {
+      std::filesystem::create_directories(png.parent_path());
+      const render::FilmLayer& beauty = result.film.layer("beauty");
+      render::write_preview(png, settings.width, settings.height, int(beauty.channels.size()),
+                            beauty.pixels.data(), colour, colour.working_space(), view);
+      preview_files.push_back(png);
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rendered_seconds += seconds;
+    ++rendered;
+    const double trace = std::max(result.stats.render_seconds, 1e-9);
+    log << nlohmann::json{{"frame", frame},
+                          {"file", path.string()},
+                          {"status", "rendered"},
+                          {"seconds", seconds},
+                          {"spp", settings.spp},
+                          {"rays_per_second", double(result.stats.rays) / trace},
+                          {"nan_samples", result.stats.nan_samples},
+                          {"peak_memory_mb", peak_memory_mb()}}
+               .dump()
+        << "\n";
+    log.flush();
+  }
+
+  std::string review;
+  if (previews && !preview_files.empty()) {
+    const std::string name = pipeline::shot_name(shot.file);
+    const std::filesystem::path movie = out_dir / (name + ".mp4");
+    const std::filesystem::path sheet = out_dir / (name + ".contact.png");
+    // Every k-th frame plays at fps / k, so the movie runs in real time.
+    int step = frames.size() > 1 ? frames[1] - frames[0] : 1;
+    for (std::size_t i = 1; i < frames.size(); ++i)
+      if (frames[i] - frames[i - 1] != step) step = 1;
+    const double rate = shot.animation.fps / std::max(step, 1);
+    const std::string problem = pipeline::write_preview_movie(preview_files, rate, movie);
+    if (!problem.empty())
+      std::cerr << "liondance render: warning: no preview movie: " << problem << "\n";
+    else
+      review += ", movie " + movie.string();
+    pipeline::write_review_sheet(preview_files, frames, sheet);
+    review += ", contact sheet " + sheet.string();
+  }
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - range_start).count();
+  std::cout << fmt::format("{}: {} frames rendered, {} already complete, {} in all{}\n", shot.file,
+                           rendered, skipped, render::format_duration(total), review);
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "render", "Render a shot to an EXR sequence (plan, animate, path trace), with previews");
+  sub->add_option("shot", args->shot, "Shot file (JSON)")->required();
+  sub->add_option("--frames", args->frames,
+                  "Frames to render, e.g. 1-100x2,120,130-125 (default: the shot's, else all)");
+  sub->add_option("--threads", args->threads, "Render threads; 0 = all cores (default)");
+  sub->add_flag("--resume", args->resume, "Skip frames that are already complete and valid");
+  sub->add_flag("--preview", args->preview,
+                "Write the preview movie and contact sheet even for one frame");
+  sub->add_flag("--no-preview", args->no_preview, "No previews, movie or contact sheet");
+  sub->add_option("--spp", args->spp, "Samples per pixel (overrides the shot's)");
+  sub->add_option("--output", args->output,
+                  "Output pattern (overrides the shot's), e.g. r/a.####.exr");
+  sub->add_option("--log", args->log,
+                  "JSON-lines log (default: <output folder>/<shot>.render.jsonl)");
+  sub->add_flag("-q,--quiet", args->quiet, "No progress output");
+  return [args] { return run_render(*args); };
+}
+
+}  // namespace liondance::cli

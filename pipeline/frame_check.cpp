@@ -1,0 +1,60 @@
+#include "pipeline/frame_check.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace liondance::pipeline {
+
+FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
+                       const std::vector<std::string>& channels) {
+  FrameCheck out;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    out.problem = "missing";
+    return out;
+  }
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    out.problem = "unreadable: " + OIIO::geterror();
+    return out;
+  }
+  std::uint64_t h = 1469598103934665603ull;
+  for (int part = 0; in->seek_subimage(part, 0); ++part) {
+    const OIIO::ImageSpec& spec = in->spec();
+    if (part == 0 && (spec.width != width || spec.height != height)) {
+      out.problem = std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", expected " +
+                    std::to_string(width) + "x" + std::to_string(height);
+      return out;
+    }
+    std::vector<float> pixels(std::size_t(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(part, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
+      out.problem = "truncated or corrupt: " + in->geterror();
+      return out;
+    }
+    for (float f : pixels) {
+      std::uint32_t bits;
+      std::memcpy(&bits, &f, 4);
+      for (int b = 0; b < 4; ++b) {
+        h ^= (bits >> (8 * b)) & 0xff;
+        h *= 1099511628211ull;
+      }
+    }
+  }
+  // Channel names over every part.
+  std::vector<std::string> names;
+  for (int part = 0; in->seek_subimage(part, 0); ++part)
+    for (const std::string& n : in->spec().channelnames)
+      names.push_back(n);
+  for (const std::string& c : channels)
+    if (std::find(names.begin(), names.end(), c) == names.end()) {
+      out.problem = "channel " + c + " missing";
+      return out;
+    }
+  out.ok = true;
+  out.pixel_hash = h;
+  return out;
+}
+
+}  // namespace liondance::pipeline

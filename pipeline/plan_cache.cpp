@@ -1,0 +1,80 @@
+#include "pipeline/plan_cache.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+
+namespace liondance::pipeline {
+
+namespace {
+
+// Bump when the planner's results change for the same input.
+constexpr const char* kPlannerRevision = "planner-1";
+
+bool read_cache(const std::filesystem::path& file, const std::string& key,
+                const shot::PlannerInput& input, planner::Plan& plan) {
+  std::ifstream in(file);
+  if (!in) return false;
+  std::string magic, stored_key;
+  std::size_t n = 0;
+  double cost = 0;
+  if (!(in >> magic >> stored_key >> n >> cost) || magic != "liondance-plan" || stored_key != key)
+    return false;
+  if (n == 0 || n > 10000000) return false;
+  plan.configurations.resize(n);
+  for (planner::Configuration& q : plan.configurations)
+    for (int k = 0; k < planner::kLegCount; ++k) {
+      long long p = -1;
+      if (!(in >> p) || p < 0 || std::size_t(p) >= input.piles.size()) return false;
+      q[k] = planner::PileIndex(p);
+    }
+  std::string end;
+  if (!(in >> end) || end != "end") return false;
+  if (plan.configurations.front() != input.start || plan.configurations.back() != input.goal)
+    return false;
+  plan.status = planner::PlanStatus::kFound;
+  plan.cost = cost;
+  return true;
+}
+
+}  // namespace
+
+std::string plan_key(const shot::PlannerInput& input) {
+  const std::string text = shot::planner_input_json(input) + kPlannerRevision;
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+CachedPlan cached_plan(const shot::PlannerInput& input, const std::filesystem::path& dir) {
+  const std::string key = plan_key(input);
+  CachedPlan out;
+  out.file = dir / ("plan-" + key + ".txt");
+  if (read_cache(out.file, key, input, out.plan)) {
+    out.from_cache = true;
+    return out;
+  }
+  planner::Planner planner(input.piles, input.limits, input.costs);
+  out.plan = planner.plan(input.start, input.goal);
+  if (out.plan.status != planner::PlanStatus::kFound) return out;
+  std::ostringstream text;
+  text << "liondance-plan " << key << " " << out.plan.configurations.size() << " ";
+  char cost[32];
+  std::snprintf(cost, sizeof cost, "%.17g", out.plan.cost);
+  text << cost << "\n";
+  for (const planner::Configuration& q : out.plan.configurations)
+    text << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
+  text << "end\n";
+  std::filesystem::create_directories(dir);
+  write_file_atomically(out.file, text.str());
+  return out;
+}
+
+}  // namespace liondance::pipeline

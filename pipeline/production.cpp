@@ -1,0 +1,282 @@
+#include "pipeline/production.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "anim/cast.h"
+#include "anim/lion_rig.h"
+#include "anim/performance.h"
+#include "anim/skinning.h"
+#include "pipeline/plan_cache.h"
+#include "pipeline/stage.h"
+#include "render/colour.h"
+#include "render/environment_map.h"
+
+namespace liondance::pipeline {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLionBodyHeight = 0.9;  // the lion's centre above its feet, for framing
+
+render::Vec3 y_up(double x, double y, double z) {
+  return {float(x), float(z), float(-y)};
+}
+
+// The shot's characters; a missing asset is a bad field of the shot.
+anim::CastSources cast_sources(const shot::Shot& shot) {
+  anim::CastSources sources;
+  const auto& chars = shot.animation.characters;
+  auto source = [&](const char* role) -> std::optional<anim::CharacterSource> {
+    auto it = chars.find(role);
+    if (it == chars.end()) return std::nullopt;
+    const std::filesystem::path path = shot.resolve(it->second.asset);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      throw shot::ShotError(shot.file, it->second.pointer, it->second.line,
+                            "character asset not found: " + path.string());
+    return anim::CharacterSource{path, it->second.joint_map};
+  };
+  sources.head_dancer = source(chars.count("dancer") ? "dancer" : "head_dancer");
+  sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
+  sources.costume = source("costume");
+  return sources;
+}
+
+}  // namespace
+
+struct Production::Impl {
+  shot::Shot shot;
+  bool from_cache = false;
+  std::unique_ptr<anim::Performance> performance;
+  std::unique_ptr<anim::Cast> cast;
+  std::unique_ptr<render::ColourConfig> colour;
+  Stage stage;
+  double path_heading = 0.0;  // radians, the lion's overall direction of travel
+
+  // The lion's centre at time t (mean of the four soles, raised to the body).
+  std::array<double, 3> centre(double t) const {
+    std::array<double, 3> c{0, 0, 0};
+    for (int leg = 0; leg < 4; ++leg) {
+      const anim::FootState f = performance->foot_at(leg, t);
+      c[0] += 0.25 * f.sole.x, c[1] += 0.25 * f.sole.y, c[2] += 0.25 * f.sole.z;
+    }
+    c[2] += kLionBodyHeight;
+    return c;
+  }
+
+  // The centre smoothed by a Gaussian of sigma = smoothing / 2 over 33 fixed taps: a pure
+  // function of t, so any frame alone frames the same.
+  std::array<double, 3> smoothed_centre(double t) const {
+    const double sigma = 0.5 * shot.camera.smoothing_seconds;
+    if (!(sigma > 0)) return centre(t);
+    std::array<double, 3> sum{0, 0, 0};
+    double weight = 0;
+    constexpr int kTaps = 33;
+    for (int i = 0; i < kTaps; ++i) {
+      const double u = -2.0 + 4.0 * i / (kTaps - 1);
+      const double w = std::exp(-0.5 * u * u);
+      const double ti = std::clamp(t + u * sigma, 0.0, performance->duration());
+      const auto c = centre(ti);
+      for (int k = 0; k < 3; ++k)
+        sum[k] += w * c[k];
+      weight += w;
+    }
+    for (double& x : sum)
+      x /= weight;
+    return sum;
+  }
+};
+
+Production::Production(const shot::Shot& shot, const std::filesystem::path& cache_dir)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.shot = shot;
+  CachedPlan cached;
+  try {
+    cached = cached_plan(shot.planner, cache_dir);
+  } catch (const std::invalid_argument& e) {
+    throw ProductionError(shot.file + ": " + e.what(), 2);
+  }
+  if (cached.plan.status != planner::PlanStatus::kFound)
+    throw ProductionError(
+        shot.file + ": " + planner::status_name(cached.plan.status) + ": " + cached.plan.reason,
+        cached.plan.status == planner::PlanStatus::kNoPath ? 3 : 4);
+  d.from_cache = cached.from_cache;
+  try {
+    d.performance = std::make_unique<anim::Performance>(
+        shot.planner.piles, cached.plan.configurations, shot.animation.rhythm);
+  } catch (const std::invalid_argument& e) {
+    throw ProductionError(shot.file + ": /lion/rhythm: " + e.what(), 2);
+  }
+  try {
+    d.cast = std::make_unique<anim::Cast>(anim::make_cast(*d.performance, cast_sources(shot)));
+  } catch (const shot::ShotError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ProductionError(shot.file + ": " + e.what(), 2);
+  }
+  const std::string config =
+      shot.output.colour_config.empty() ? "" : shot.resolve(shot.output.colour_config).string();
+  try {
+    d.colour = std::make_unique<render::ColourConfig>(render::ColourConfig::load(config));
+  } catch (const std::exception& e) {
+    throw ProductionError(shot.file + ": /output/colour_config: " + e.what(), 2);
+  }
+  d.stage = make_stage(shot, *d.cast, *d.colour);
+  if (shot.lighting.sky.type == shot::SkyInput::Type::kImage) {
+    render::EnvironmentMapOptions env;
+    env.intensity = float(shot.lighting.sky.intensity);
+    env.rotation_degrees = float(shot.lighting.sky.rotation_degrees);
+    try {
+      d.stage.environment =
+          render::load_environment_map(shot.resolve(shot.lighting.sky.image), *d.colour, env);
+    } catch (const std::exception& e) {
+      throw shot::ShotError(shot.file, shot.lighting.sky.pointer, shot.lighting.sky.line, e.what());
+    }
+  }
+  const auto a = d.centre(0.0), b = d.centre(d.performance->duration());
+  d.path_heading = (a[0] == b[0] && a[1] == b[1]) ? 0.0 : std::atan2(b[1] - a[1], b[0] - a[0]);
+}
+
+Production::~Production() = default;
+
+const shot::Shot& Production::shot() const {
+  return impl_->shot;
+}
+bool Production::plan_from_cache() const {
+  return impl_->from_cache;
+}
+std::size_t Production::steps() const {
+  return impl_->performance->steps();
+}
+double Production::duration() const {
+  return impl_->performance->duration();
+}
+const render::ColourConfig& Production::colour() const {
+  return *impl_->colour;
+}
+
+std::vector<int> Production::all_frames() const {
+  const int n = impl_->performance->frame_count(impl_->shot.animation.fps);
+  std::vector<int> frames(std::size_t(std::max(n, 1)));
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    frames[i] = impl_->shot.output.start_frame + int(i);
+  return frames;
+}
+
+double Production::time_of(int frame) const {
+  return double(frame - impl_->shot.output.start_frame) / impl_->shot.animation.fps;
+}
+
+render::Scene Production::scene(int frame) const {
+  const Impl& d = *impl_;
+  const shot::Shot& s = d.shot;
+  render::Scene scene;
+  scene.prototypes = {d.stage.prototype};
+  scene.instances = {{0, render::Mat4::identity()}};
+  scene.materials = d.stage.materials;
+  scene.sun = d.stage.sun;
+  scene.environment = d.stage.environment;
+
+  // Meshes across the shutter: the scene's normalised time [0, 1] is the shutter interval.
+  const double t = time_of(frame), half = 0.5 * s.render.shutter / s.animation.fps;
+  const bool blur = s.render.motion_steps > 1 && half > 0;
+  const anim::Performance& perf = *d.performance;
+  const anim::FrameMeshes meshes = anim::skin_frame(
+      d.cast->members(), [&](double ti) { return anim::lion_rig(perf.pose_at(ti)); },
+      blur ? t - half : t, blur ? t + half : t, blur ? s.render.motion_steps : 1);
+  for (std::size_t m = 0; m < meshes.steps.front().size(); ++m) {
+    render::Mesh mesh;
+    const anim::SkinnedMesh& first = meshes.steps.front()[m];
+    mesh.name = first.name;
+    mesh.material = first.material;
+    mesh.indices = first.indices;
+    for (std::size_t v = 0; v + 1 < first.uvs.size(); v += 2)
+      mesh.uvs.push_back({first.uvs[v], first.uvs[v + 1]});
+    for (const auto& step : meshes.steps) {
+      const anim::SkinnedMesh& sm = step[m];
+      std::vector<render::Vec3> p, n;
+      p.reserve(sm.positions.size() / 3);
+      n.reserve(sm.normals.size() / 3);
+      for (std::size_t v = 0; v + 2 < sm.positions.size(); v += 3)
+        p.push_back(y_up(sm.positions[v], sm.positions[v + 1], sm.positions[v + 2]));
+      for (std::size_t v = 0; v + 2 < sm.normals.size(); v += 3)
+        n.push_back(y_up(sm.normals[v], sm.normals[v + 1], sm.normals[v + 2]));
+      mesh.positions.push_back(std::move(p));
+      if (!n.empty()) mesh.normals.push_back(std::move(n));
+    }
+    scene.meshes.push_back(std::move(mesh));
+  }
+
+  // Camera
+  const shot::CameraInput& c = s.camera;
+  std::array<double, 3> eye, target;
+  if (c.mode == shot::CameraInput::Mode::kFixed) {
+    eye = c.position;
+    target = c.look_at;
+  } else {
+    target = d.smoothed_centre(t);
+    const double az = d.path_heading + c.azimuth_degrees * kPi / 180.0;
+    eye = {target[0] + c.distance * std::cos(az), target[1] + c.distance * std::sin(az),
+           target[2] + c.height};
+  }
+  render::Camera& cam = scene.camera;
+  cam.camera_to_world = render::Mat4::look_at(y_up(eye[0], eye[1], eye[2]),
+                                              y_up(target[0], target[1], target[2]), {0, 1, 0});
+  cam.focal_length_mm = float(c.focal_length_mm);
+  cam.sensor_height_mm = float(c.sensor_height_mm);
+  cam.f_stop = float(c.f_stop);
+  if (c.focus_distance > 0) {
+    cam.focus_distance = float(c.focus_distance);
+  } else {  // on the lion: its centre's depth along the view axis
+    const auto l = d.centre(t);
+    const double dx = l[0] - eye[0], dy = l[1] - eye[1], dz = l[2] - eye[2];
+    const double vx = target[0] - eye[0], vy = target[1] - eye[1], vz = target[2] - eye[2];
+    const double vl = std::sqrt(vx * vx + vy * vy + vz * vz);
+    cam.focus_distance = float(std::max(0.1, (dx * vx + dy * vy + dz * vz) / vl));
+  }
+  cam.shutter_open = 0.0f;
+  cam.shutter_close = blur ? 1.0f : 0.0f;
+  return scene;
+}
+
+render::RenderSettings Production::settings(int frame, int threads) const {
+  const shot::RenderInput& r = impl_->shot.render;
+  render::RenderSettings s;
+  s.width = r.width;
+  s.height = r.height;
+  s.spp = r.spp;
+  s.max_bounces = s.max_diffuse_bounces = s.max_glossy_bounces = r.bounces;
+  s.seed = r.seed;
+  s.frame = frame;
+  s.threads = threads > 0 ? threads : r.threads;
+  return s;
+}
+
+std::string shot_name(const std::string& shot_file) {
+  return std::filesystem::path(shot_file).stem().string();
+}
+
+std::filesystem::path expand_pattern(const std::string& pattern, const std::string& name,
+                                     int frame) {
+  std::string out = pattern;
+  for (std::size_t at; (at = out.find("<shot>")) != std::string::npos;)
+    out.replace(at, 6, name);
+  const std::size_t first = out.find('#');
+  if (first != std::string::npos) {
+    std::size_t last = first;
+    while (last < out.size() && out[last] == '#')
+      ++last;
+    std::string number = std::to_string(frame);
+    if (number.size() < last - first) number.insert(0, last - first - number.size(), '0');
+    out.replace(first, last - first, number);
+  }
+  return out;
+}
+
+std::filesystem::path Production::frame_path(int frame) const {
+  return expand_pattern(impl_->shot.output.pattern, shot_name(impl_->shot.file), frame);
+}
+
+}  // namespace liondance::pipeline

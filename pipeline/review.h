@@ -1,0 +1,29 @@
+#pragma once
+// Review outputs of a rendered range: per-frame previews (display-referred PNGs), a preview
+// movie (ffmpeg, H.264) and a contact sheet (a grid of thumbnails with frame numbers).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace liondance::pipeline {
+
+// Beside the frames: renders/default.0007.exr -> renders/preview/default.0007.png.
+std::filesystem::path preview_path(const std::filesystem::path& frame);
+
+// The movie from `previews` (in order) at `fps`, written atomically. Returns "" on success,
+// else what went wrong (ffmpeg missing, its exit status and last output line).
+std::string write_preview_movie(const std::vector<std::filesystem::path>& previews, double fps,
+                                const std::filesystem::path& movie);
+
+// Up to `max_cells` previews spread over the list, 4 columns, each labelled with its frame
+// number. Throws std::runtime_error naming the file when an image cannot be read or written.
+void write_review_sheet(const std::vector<std::filesystem::path>& previews,
+                        const std::vector<int>& frames, const std::filesystem::path& sheet,
+                        int max_cells = 12);
+
+// Runs argv[0] (found on PATH) with the arguments as given (no shell, so no quoting
+// issues); returns its exit status (127 when it cannot be started). Output goes to `log`.
+int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log);
+
+}  // namespace liondance::pipeline

@@ -1,0 +1,167 @@
+// liondance render: a tiny shot through the real binary: frames, log, previews, determinism of
+// a frame alone vs in a range, resume after a kill, and shot-file errors.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "pipeline/frame_check.h"
+#include "tests/cli/cli_runner.h"
+
+namespace liondance::cli_test {
+namespace {
+
+// About 0.1-0.3 s a frame on two cores.
+const char* kTinyShot = R"({
+  "layout": {"kind": "quincunx", "seed": 2},
+  "fps": 12,
+  "render": {"width": 96, "height": 54, "spp": 4, "bounces": 3},
+  "output": {"pattern": "out/<shot>.####.exr"}
+}
+)";
+
+std::uint64_t pixels_of(const fs::path& exr) {
+  const pipeline::FrameCheck c = pipeline::check_frame(exr, 96, 54);
+  EXPECT_TRUE(c.ok) << exr << ": " << c.problem;
+  return c.pixel_hash;
+}
+
+std::vector<nlohmann::json> log_lines(const fs::path& log) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(read_file(log));
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+TEST(RenderCli, RendersFramesWithLogMovieAndSheet) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  const Result r = run(dir.path(), {"render", "tiny.json", "--frames", "1-3", "--threads", "2"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  for (const char* f : {"out/tiny.0001.exr", "out/tiny.0002.exr", "out/tiny.0003.exr"})
+    EXPECT_TRUE(pipeline::check_frame(dir / f, 96, 54, {"R", "G", "B", "A", "Z", "N.X"}).ok) << f;
+  EXPECT_FALSE(fs::exists(dir / "out/tiny.0004.exr"));
+  const auto lines = log_lines(dir / "out/tiny.render.jsonl");
+  ASSERT_EQ(lines.size(), 3u);
+  for (const auto& j : lines) {
+    EXPECT_EQ(j["status"], "rendered");
+    EXPECT_EQ(j["spp"], 4);
+    EXPECT_GT(j["seconds"].get<double>(), 0.0);
+    EXPECT_GT(j["rays_per_second"].get<double>(), 1000.0);
+    EXPECT_GT(j["peak_memory_mb"].get<double>(), 1.0);
+  }
+  EXPECT_EQ(lines[2]["frame"], 3);
+  EXPECT_GT(fs::file_size(dir / "out/tiny.mp4"), 1000u) << describe(r);
+  EXPECT_GT(fs::file_size(dir / "out/tiny.contact.png"), 1000u);
+  EXPECT_TRUE(fs::exists(dir / "out/preview/tiny.0002.png"));
+  EXPECT_TRUE(contains(r.err, "frame 2")) << "progress names the frame";
+}
+
+TEST(RenderCli, AFrameAloneEqualsTheSameFrameInARangeWithAnyThreadCount) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  Result r = run(dir.path(),
+                 {"render", "tiny.json", "--frames", "4-8x2", "--threads", "2", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  r = run(dir.path(), {"render", "tiny.json", "--frames", "6", "--threads", "1", "--output",
+                       "alone/<shot>.####.exr"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_EQ(pixels_of(dir / "alone/tiny.0006.exr"), pixels_of(dir / "out/tiny.0006.exr"));
+  EXPECT_NE(pixels_of(dir / "out/tiny.0004.exr"), pixels_of(dir / "out/tiny.0006.exr"));
+  EXPECT_FALSE(fs::exists(dir / "alone/tiny.mp4")) << "no movie for a single frame";
+}
+
+// Killed mid-range: every final file that exists is complete; --resume skips those and renders
+// the rest, bit-identical to an uninterrupted render.
+TEST(RenderCli, ResumeAfterAKillCompletesTheRange) {
+  TempDir dir;
+  write_file(dir / "tiny.json", R"({
+    "layout": {"kind": "quincunx", "seed": 2}, "fps": 12,
+    "render": {"width": 96, "height": 54, "spp": 64, "bounces": 3},
+    "output": {"pattern": "out/<shot>.####.exr"}})");
+  const pid_t pid = start(dir.path(), {"render", "tiny.json", "--frames", "1-6", "--no-preview"});
+  ASSERT_GT(pid, 0);
+  // Kill it while it renders frame 3 (frames 1 and 2 done).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(dir / "out/tiny.0002.exr") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (!contains(read_file(dir / ".stderr"), "frame 3 (3/6") &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "killed before it finished";
+  int finished = 0;
+  for (int f = 1; f <= 6; ++f) {
+    const fs::path p = dir / ("out/tiny.000" + std::to_string(f) + ".exr");
+    if (!fs::exists(p)) continue;
+    ++finished;
+    EXPECT_TRUE(pipeline::check_frame(p, 96, 54).ok) << p << " exists, so it is whole";
+  }
+  EXPECT_GE(finished, 2);
+  EXPECT_LT(finished, 6);
+  // A broken file under a final name (another tool's crash) is rendered again, not trusted.
+  fs::resize_file(dir / "out/tiny.0001.exr", 300);
+
+  const Result r =
+      run(dir.path(), {"render", "tiny.json", "--frames", "1-6", "--resume", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.err, "frame 1: out/tiny.0001.exr (unreadable")) << r.err;
+  EXPECT_TRUE(contains(r.out, std::to_string(6 - finished + 1) + " frames rendered, " +
+                                  std::to_string(finished - 1) + " already complete"))
+      << r.out;
+  const Result whole = run(dir.path(), {"render", "tiny.json", "--frames", "1-6", "--output",
+                                        "whole/<shot>.####.exr", "--no-preview"});
+  ASSERT_EQ(whole.code, 0) << describe(whole);
+  for (int f = 1; f <= 6; ++f) {
+    const std::string name = "tiny.000" + std::to_string(f) + ".exr";
+    EXPECT_EQ(pixels_of(dir / "out" / name), pixels_of(dir / "whole" / name)) << name;
+  }
+}
+
+TEST(RenderCli, BadShotFieldsAndFrameListsExit2NamingTheField) {
+  TempDir dir;
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {R"({"layout": {"kind": "grid"},
+  "render": {"spp": "many"}})",
+       "bad.json:2: /render/spp: expected a number, got a string"},
+      {R"({"layout": {"kind": "grid"},
+  "camera": {"mode": "follow", "zoom": 2}})",
+       "bad.json:2: /camera/zoom: unknown field \"zoom\""},
+      {R"({"layout": {"kind": "grid"}, "output": "renders/x.exr"})",
+       "bad.json:1: /output: the output pattern needs ####"},
+      {R"({"layout": {"kind": "spiral"}})", "bad.json:1: /layout/kind: unknown layout \"spiral\""},
+      {R"({"layout": {"kind": "grid"},
+  "lighting": {"sun": {"elevation_degrees": 120}}})",
+       "bad.json:2: /lighting/sun/elevation_degrees: expected a number in [-90, 90], got 120"},
+      {R"({"layout": {"kind": "grid"},
+  "render": {"aovs": ["albedo", "crypto"]}})",
+       "bad.json:2: /render/aovs/1: unknown AOV \"crypto\""},
+      {R"({"layout": {"kind": "grid"}, "frames": "1-3,2"})",
+       "bad.json:1: /frames: frame list \"1-3,2\": item \"2\": frame 2 is already"},
+  };
+  for (const Case& c : cases) {
+    write_file(dir / "bad.json", c.text);
+    const Result r = run(dir.path(), {"render", "bad.json"});
+    EXPECT_EQ(r.code, 2) << c.text << "\n" << describe(r);
+    EXPECT_TRUE(contains(r.err, c.message)) << "want: " << c.message << "\n" << describe(r);
+  }
+  write_file(dir / "ok.json", kTinyShot);
+  const Result r = run(dir.path(), {"render", "ok.json", "--frames", "5-1x0"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--frames: frame list \"5-1x0\"")) << describe(r);
+  EXPECT_FALSE(fs::exists(dir / "out")) << "nothing written for a bad command line";
+}
+
+}  // namespace
+}  // namespace liondance::cli_test

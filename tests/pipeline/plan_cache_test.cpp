@@ -1,0 +1,76 @@
+#include "pipeline/plan_cache.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <fstream>
+
+#include "planner/layout.h"
+
+namespace liondance::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string p = (fs::temp_directory_path() / "liondance_pipeline_XXXXXX").string();
+    path = mkdtemp(p.data());
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+shot::PlannerInput input(std::uint64_t seed) {
+  const planner::Layout layout = planner::generate_layout({planner::LayoutKind::kGrid, 0, seed, 0});
+  return {layout.piles, layout.start, layout.goal, {}, {}};
+}
+
+TEST(PlanCache, PlansOnceThenReadsTheSamePlanBack) {
+  TempDir dir;
+  const shot::PlannerInput in = input(1);
+  const CachedPlan first = cached_plan(in, dir.path);
+  ASSERT_EQ(first.plan.status, planner::PlanStatus::kFound);
+  EXPECT_FALSE(first.from_cache);
+  EXPECT_TRUE(fs::exists(first.file));
+  const CachedPlan second = cached_plan(in, dir.path);
+  EXPECT_TRUE(second.from_cache);
+  EXPECT_EQ(second.plan.configurations, first.plan.configurations);
+  EXPECT_EQ(second.plan.cost, first.plan.cost);
+}
+
+TEST(PlanCache, KeyFollowsEverythingThePlanDependsOn) {
+  shot::PlannerInput a = input(1);
+  const std::string key = plan_key(a);
+  EXPECT_EQ(plan_key(input(1)), key);
+  shot::PlannerInput b = a;
+  b.limits.max_step *= 0.99;
+  EXPECT_NE(plan_key(b), key);
+  b = a;
+  b.costs.climb += 0.1;
+  EXPECT_NE(plan_key(b), key);
+  b = a;
+  b.piles[3].height += 0.001;
+  EXPECT_NE(plan_key(b), key);
+  b = a;
+  std::swap(b.goal, b.start);
+  EXPECT_NE(plan_key(b), key);
+}
+
+TEST(PlanCache, ACorruptOrForeignCacheFileIsReplacedNotTrusted) {
+  TempDir dir;
+  const shot::PlannerInput in = input(2);
+  const CachedPlan good = cached_plan(in, dir.path);
+  for (const std::string& junk :
+       {std::string("liondance-plan ") + plan_key(in) + " 3 1.0\n0 1 2 3\n", std::string(""),
+        std::string("liondance-plan 0000000000000000 1 0\n0 0 0 0\nend\n")}) {
+    std::ofstream(good.file, std::ios::trunc) << junk;
+    const CachedPlan again = cached_plan(in, dir.path);
+    EXPECT_FALSE(again.from_cache) << junk;
+    EXPECT_EQ(again.plan.configurations, good.plan.configurations);
+    EXPECT_TRUE(cached_plan(in, dir.path).from_cache) << "rewritten whole";
+  }
+}
+
+}  // namespace
+}  // namespace liondance::pipeline

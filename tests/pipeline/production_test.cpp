@@ -1,0 +1,117 @@
+#include "pipeline/production.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "render/math.h"
+
+namespace liondance::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string p = (fs::temp_directory_path() / "liondance_production_XXXXXX").string();
+    path = mkdtemp(p.data());
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+shot::Shot tiny_shot(const std::string& extra = "",
+                     const std::string& render = R"({"width": 64, "height": 36, "spp": 2})") {
+  return shot::parse_shot(
+      R"({"layout": {"kind": "quincunx", "seed": 2}, "fps": 12, "render": )" + render + extra + "}",
+      "tiny.json");
+}
+
+TEST(Production, PatternsExpand) {
+  EXPECT_EQ(expand_pattern("renders/<shot>.####.exr", "default", 7), "renders/default.0007.exr");
+  EXPECT_EQ(expand_pattern("a/<shot>_#.exr", "s", 123), "a/s_123.exr");
+  EXPECT_EQ(expand_pattern("<shot>/<shot>.######.exr", "x", 42), "x/x.000042.exr");
+  EXPECT_EQ(shot_name("a/b/default.json"), "default");
+}
+
+TEST(Production, AShotOfOnlyALayoutHasFramesCameraAndLights) {
+  TempDir dir;
+  const Production p(tiny_shot(), dir.path);
+  const std::vector<int> frames = p.all_frames();
+  ASSERT_GT(frames.size(), 10u);
+  EXPECT_EQ(frames.front(), 1);
+  EXPECT_NEAR(p.time_of(frames.back()), p.duration(), 1.0 / 12);
+  const render::Scene s = p.scene(5);
+  EXPECT_GT(s.meshes.size(), 5u) << "both dancers and the costume";
+  for (const render::Mesh& m : s.meshes) {
+    EXPECT_EQ(m.positions.size(), 2u) << m.name << ": open and close of the shutter";
+    EXPECT_FALSE(m.material.empty()) << m.name;
+    EXPECT_TRUE(std::any_of(s.materials.begin(), s.materials.end(),
+                            [&](const render::Material& x) { return x.name == m.material; }))
+        << m.name << " uses a material the scene defines: " << m.material;
+  }
+  EXPECT_TRUE(s.sun.enabled);
+  EXPECT_EQ(s.environment.type, render::Environment::Type::kSky);
+  ASSERT_EQ(s.prototypes.size(), 1u);
+  EXPECT_FALSE(p.plan_from_cache());
+  EXPECT_TRUE(Production(tiny_shot(), dir.path).plan_from_cache()) << "planned once";
+}
+
+// The scene of a frame depends on the frame alone: built twice, in any order, byte-equal.
+TEST(Production, AFramesSceneIsAPureFunctionOfTheFrame) {
+  TempDir dir;
+  const Production p(tiny_shot(), dir.path);
+  const render::Scene a = p.scene(9);
+  (void)p.scene(3);
+  const render::Scene b = Production(tiny_shot(), dir.path).scene(9);
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  for (std::size_t m = 0; m < a.meshes.size(); ++m)
+    for (std::size_t s = 0; s < a.meshes[m].positions.size(); ++s)
+      ASSERT_EQ(0, std::memcmp(a.meshes[m].positions[s].data(), b.meshes[m].positions[s].data(),
+                               a.meshes[m].positions[s].size() * sizeof(render::Vec3)));
+  EXPECT_EQ(0, std::memcmp(&a.camera, &b.camera, sizeof a.camera));
+}
+
+// The follow camera keeps the lion in the middle of the frame, and focuses on it.
+TEST(Production, FollowCameraFramesTheLion) {
+  TempDir dir;
+  const Production p(tiny_shot(), dir.path);
+  for (int frame : p.all_frames()) {
+    if (frame % 5 != 0) continue;
+    const render::Scene s = p.scene(frame);
+    render::Vec3 centre{0, 0, 0};
+    std::size_t n = 0;
+    for (const render::Mesh& m : s.meshes)
+      for (const render::Vec3& v : m.positions[0])
+        centre = centre + v, ++n;
+    centre = centre * (1.0f / float(n));
+    const render::Vec3 local = s.camera.camera_to_world.inverse().point(centre);
+    ASSERT_LT(local.z, 0.0f) << "in front of the camera, frame " << frame;
+    const float vfov_tan = 0.5f * s.camera.sensor_height_mm / s.camera.focal_length_mm;
+    EXPECT_LT(std::fabs(local.y / -local.z), 0.5f * vfov_tan) << "frame " << frame;
+    EXPECT_LT(std::fabs(local.x / -local.z), 0.5f * vfov_tan * 16 / 9) << "frame " << frame;
+    EXPECT_NEAR(s.camera.focus_distance, -local.z, 0.6f) << "focus on the lion, frame " << frame;
+  }
+}
+
+TEST(Production, FixedCameraAndNoMotionBlur) {
+  TempDir dir;
+  const Production p(
+      tiny_shot(R"(, "camera": {"mode": "fixed", "position": [0, -8, 3], "look_at": [0, 0, 1]})",
+                R"({"width": 64, "height": 36, "motion_steps": 1})"),
+      dir.path);
+  const render::Scene s = p.scene(2);
+  const render::Vec3 eye = s.camera.camera_to_world.point({0, 0, 0});
+  EXPECT_NEAR(eye.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(eye.y, 3.0f, 1e-5f) << "z up in the shot is y up in the renderer";
+  EXPECT_NEAR(eye.z, 8.0f, 1e-5f);
+  for (const render::Mesh& m : s.meshes)
+    EXPECT_EQ(m.positions.size(), 1u);
+  EXPECT_EQ(s.camera.shutter_close, s.camera.shutter_open);
+}
+
+}  // namespace
+}  // namespace liondance::pipeline
