@@ -22,6 +22,7 @@
 #include "anim/skinning.h"
 #include "cli/commands.h"
 #include "cli/contact_sheet.h"
+#include "pipeline/production.h"
 #include "planner/search.h"
 #include "shot/shot.h"
 
@@ -46,26 +47,6 @@ struct AnimateArgs {
 int bad_input(const std::string& message) {
   std::cerr << "liondance animate: " << message << "\n";
   return kExitBadInput;
-}
-
-// The shot's characters; a bad asset is a bad input naming the shot field that gave it.
-anim::CastSources cast_sources(const shot::Shot& shot) {
-  anim::CastSources sources;
-  const auto& chars = shot.animation.characters;
-  auto source = [&](const char* role) -> std::optional<anim::CharacterSource> {
-    auto it = chars.find(role);
-    if (it == chars.end()) return std::nullopt;
-    const std::filesystem::path path = shot.resolve(it->second.asset);
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      throw shot::ShotError(shot.file, it->second.pointer, it->second.line,
-                            "character asset not found: " + path.string());
-    return anim::CharacterSource{path, it->second.joint_map};
-  };
-  sources.head_dancer = source(chars.count("dancer") ? "dancer" : "head_dancer");
-  sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
-  sources.costume = source("costume");
-  return sources;
 }
 
 // Which shot field a character error belongs to.
@@ -250,7 +231,8 @@ int run_animate(const AnimateArgs& args) {
   }
   std::unique_ptr<anim::Cast> cast;
   try {
-    cast = std::make_unique<anim::Cast>(anim::make_cast(*performance, cast_sources(shot)));
+    cast =
+        std::make_unique<anim::Cast>(anim::make_cast(*performance, pipeline::cast_sources(shot)));
   } catch (const shot::ShotError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;

@@ -16,8 +16,6 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imagebuf.h>
-
 #include "cli/commands.h"
 #include "cli/number_arg.h"
 #include "pipeline/frame_check.h"
@@ -85,20 +83,6 @@ std::vector<std::string> expected_channels(const shot::Shot& shot) {
     if (a == "samples") c.push_back("samples.Y");
   }
   return c;
-}
-
-// A preview from a frame already on disk (a resumed frame whose PNG is missing).
-void preview_from_exr(const std::filesystem::path& exr, const std::filesystem::path& png,
-                      const render::ColourConfig& colour, const render::PreviewView& view) {
-  OIIO::ImageBuf img(exr.string());
-  if (!img.read(0, 0, 0, 4, true, OIIO::TypeDesc::FLOAT))
-    throw std::runtime_error(exr.string() + ": " + img.geterror());
-  const OIIO::ImageSpec& spec = img.spec();
-  std::vector<float> px(std::size_t(spec.width) * spec.height * 4);
-  img.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT,
-                 px.data());
-  render::write_preview(png, spec.width, spec.height, 4, px.data(), colour, colour.working_space(),
-                        view);
 }
 
 int run_render(const RenderArgs& args) {
@@ -198,7 +182,7 @@ int run_render(const RenderArgs& args) {
         if (previews) {
           if (!std::filesystem::exists(png)) {
             std::filesystem::create_directories(png.parent_path());
-            preview_from_exr(path, png, colour, view);
+            pipeline::preview_from_frame(path, png, colour, view);
           }
           preview_files.push_back(png);
         }

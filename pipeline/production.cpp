@@ -23,26 +23,6 @@ render::Vec3 y_up(double x, double y, double z) {
   return {float(x), float(z), float(-y)};
 }
 
-// The shot's characters; a missing asset is a bad field of the shot.
-anim::CastSources cast_sources(const shot::Shot& shot) {
-  anim::CastSources sources;
-  const auto& chars = shot.animation.characters;
-  auto source = [&](const char* role) -> std::optional<anim::CharacterSource> {
-    auto it = chars.find(role);
-    if (it == chars.end()) return std::nullopt;
-    const std::filesystem::path path = shot.resolve(it->second.asset);
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      throw shot::ShotError(shot.file, it->second.pointer, it->second.line,
-                            "character asset not found: " + path.string());
-    return anim::CharacterSource{path, it->second.joint_map};
-  };
-  sources.head_dancer = source(chars.count("dancer") ? "dancer" : "head_dancer");
-  sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
-  sources.costume = source("costume");
-  return sources;
-}
-
 }  // namespace
 
 struct Production::Impl {
@@ -217,6 +197,8 @@ render::Scene Production::scene(int frame) const {
     target = c.look_at;
   } else {
     target = d.smoothed_centre(t);
+    for (int k = 0; k < 3; ++k)
+      target[k] += c.aim_offset[k];
     const double az = d.path_heading + c.azimuth_degrees * kPi / 180.0;
     eye = {target[0] + c.distance * std::cos(az), target[1] + c.distance * std::sin(az),
            target[2] + c.height};
@@ -252,6 +234,25 @@ render::RenderSettings Production::settings(int frame, int threads) const {
   s.frame = frame;
   s.threads = threads > 0 ? threads : r.threads;
   return s;
+}
+
+anim::CastSources cast_sources(const shot::Shot& shot) {
+  anim::CastSources sources;
+  const auto& chars = shot.animation.characters;
+  auto source = [&](const char* role) -> std::optional<anim::CharacterSource> {
+    auto it = chars.find(role);
+    if (it == chars.end()) return std::nullopt;
+    const std::filesystem::path path = shot.resolve(it->second.asset);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      throw shot::ShotError(shot.file, it->second.pointer, it->second.line,
+                            "character asset not found: " + path.string());
+    return anim::CharacterSource{path, it->second.joint_map};
+  };
+  sources.head_dancer = source(chars.count("dancer") ? "dancer" : "head_dancer");
+  sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
+  sources.costume = source("costume");
+  return sources;
 }
 
 std::string shot_name(const std::string& shot_file) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/cast.h"
 #include "render/scene.h"
 #include "shot/shot.h"
 
@@ -58,6 +59,10 @@ class Production {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The shot's characters (lion.characters); nullopt members are generated. A missing asset
+// file is a shot::ShotError naming its field.
+anim::CastSources cast_sources(const shot::Shot& shot);
 
 // "renders/<shot>.####.exr" for shot "a/b/default.json", frame 7: "renders/default.0007.exr".
 std::filesystem::path expand_pattern(const std::string& pattern, const std::string& shot_name,

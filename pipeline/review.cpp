@@ -16,6 +16,20 @@ extern char** environ;
 
 namespace liondance::pipeline {
 
+void preview_from_frame(const std::filesystem::path& exr, const std::filesystem::path& png,
+                        const render::ColourConfig& colour, const render::PreviewView& view) {
+  OIIO::ImageBuf img(exr.string());
+  if (!img.read(0, 0, 0, 4, true, OIIO::TypeDesc::FLOAT))
+    throw std::runtime_error(exr.string() + ": " + img.geterror());
+  const OIIO::ImageSpec& spec = img.spec();
+  std::vector<float> px(std::size_t(spec.width) * spec.height * 4);
+  img.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT,
+                 px.data());
+  std::filesystem::create_directories(png.parent_path());
+  render::write_preview(png, spec.width, spec.height, 4, px.data(), colour, colour.working_space(),
+                        view);
+}
+
 std::filesystem::path preview_path(const std::filesystem::path& frame) {
   std::filesystem::path p = frame.parent_path() / "preview" / frame.filename();
   p.replace_extension(".png");

@@ -6,7 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "render/preview.h"
+
 namespace liondance::pipeline {
+
+// A preview (PNG) of a frame on disk, through `view` of `colour` (what render writes per frame;
+// for resumed frames and the farm's assemble step). Throws std::runtime_error naming the file.
+void preview_from_frame(const std::filesystem::path& exr, const std::filesystem::path& png,
+                        const render::ColourConfig& colour, const render::PreviewView& view);
 
 // Beside the frames: renders/default.0007.exr -> renders/preview/default.0007.png.
 std::filesystem::path preview_path(const std::filesystem::path& frame);

@@ -17,9 +17,9 @@ class LookReader : public FieldReader {
   void camera(const JsonValue& v, CameraInput& c) const {
     const std::string p = "/camera";
     expect(v, Kind::kObject, p);
-    only<12>(v, p,
+    only<13>(v, p,
              {"mode", "position", "look_at", "distance", "height", "azimuth_degrees",
-              "smoothing_seconds", "focal_length_mm", "sensor_height_mm", "f_stop",
+              "smoothing_seconds", "aim_offset", "focal_length_mm", "sensor_height_mm", "f_stop",
               "focus_distance", "type"});
     const JsonValue* mode = v.find("mode");
     if (!mode) mode = v.find("type");
@@ -36,6 +36,7 @@ class LookReader : public FieldReader {
     if (auto* x = v.find("look_at")) c.look_at = vec3(*x, p + "/look_at");
     if (c.mode == CameraInput::Mode::kFixed && c.position == c.look_at)
       fail(p + "/look_at", v.line, "look_at is the camera's position");
+    if (auto* x = v.find("aim_offset")) c.aim_offset = vec3(*x, p + "/aim_offset");
     if (auto* x = v.find("distance")) c.distance = number_in(*x, p + "/distance", 0.1, 1e4);
     if (auto* x = v.find("height")) c.height = number_in(*x, p + "/height", -1e3, 1e3);
     if (auto* x = v.find("azimuth_degrees"))

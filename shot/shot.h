@@ -72,10 +72,13 @@ struct CameraInput {
   double height = 1.0;                              // kFollow, above the lion's centre
   double azimuth_degrees = -65.0;                   // kFollow
   double smoothing_seconds = 1.5;                   // kFollow
+  std::array<double, 3> aim_offset{0.0, 0.0, 0.0};  // kFollow: added to the aim point
   double focal_length_mm = 35.0;
   double sensor_height_mm = 24.0;
   double f_stop = 0.0;          // 0: pinhole
   double focus_distance = 0.0;  // 0: focus on the lion
+
+  friend bool operator==(const CameraInput&, const CameraInput&) = default;
 };
 
 struct SunInput {
@@ -85,6 +88,8 @@ struct SunInput {
   double irradiance = 5.0;         // W/m^2-ish scale of the renderer's units, facing the sun
   std::array<double, 3> colour{1.0, 0.80, 0.58};
   double angular_diameter_degrees = 0.53;
+
+  friend bool operator==(const SunInput&, const SunInput&) = default;
 };
 
 struct SkyInput {
@@ -99,12 +104,16 @@ struct SkyInput {
   double rotation_degrees = 0.0;
   std::string pointer;  // where the image was given
   int line = 0;
+
+  friend bool operator==(const SkyInput&, const SkyInput&) = default;
 };
 
 struct LightingInput {
   SunInput sun;
   SkyInput sky;
   std::array<double, 3> ground_colour{0.30, 0.26, 0.22};  // the floor under the poles
+
+  friend bool operator==(const LightingInput&, const LightingInput&) = default;
 };
 
 struct RenderInput {
@@ -119,6 +128,8 @@ struct RenderInput {
   bool half = true;
   std::string compression = "zip";
   int threads = 0;
+
+  friend bool operator==(const RenderInput&, const RenderInput&) = default;
 };
 
 struct OutputInput {
@@ -131,6 +142,8 @@ struct OutputInput {
   std::string colour_config;  // an OCIO config; empty = $OCIO, else the project's
   std::string display;        // preview display/view (empty = the config's defaults)
   std::string view;
+
+  friend bool operator==(const OutputInput&, const OutputInput&) = default;
 };
 
 struct Shot {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace liondance::shot {
@@ -477,3 +478,44 @@ TEST(PlannerInputJson, InfiniteSwingLiftIsLeftOut) {
 
 }  // namespace
 }  // namespace liondance::shot
+
+// scenes/shot.schema.json and the reader agree: every property the schema gives a default is
+// accepted, and the schema's defaults are the reader's (a file setting them all reads the same
+// as a file setting none).
+namespace schema_check {
+using liondance::shot::parse_shot;
+using liondance::shot::Shot;
+
+TEST(ShotSchema, DefaultsInTheSchemaAreTheReadersDefaults) {
+  std::ifstream in(LIONDANCE_SOURCE_DIR "/scenes/shot.schema.json");
+  ASSERT_TRUE(in) << "scenes/shot.schema.json";
+  const nlohmann::json schema = nlohmann::json::parse(in);
+  const nlohmann::json& props = schema.at("properties");
+  nlohmann::json all = {{"layout", nlohmann::json::object()}};
+  std::size_t fields = 0;
+  auto fill = [&](const nlohmann::json& section_props, nlohmann::json& into) {
+    for (auto& [name, p] : section_props.items())
+      if (p.contains("default")) {
+        into[name] = p["default"];
+        ++fields;
+      }
+  };
+  for (const char* section : {"camera", "render"})
+    fill(props.at(section).at("properties"), all[section]);
+  for (const char* part : {"sun", "sky"})
+    fill(props.at("lighting").at("properties").at(part).at("properties"), all["lighting"][part]);
+  all["lighting"]["ground_colour"] =
+      props.at("lighting").at("properties").at("ground_colour").at("default");
+  fill(props.at("output").at("oneOf").at(1).at("properties"), all["output"]);
+  fill(props.at("layout").at("properties"), all["layout"]);
+  EXPECT_GE(fields, 40u);
+  const Shot with = parse_shot(all.dump(), "all.json");
+  const Shot without = parse_shot(R"({"layout": {}})", "none.json");
+  EXPECT_TRUE(with.camera == without.camera);
+  EXPECT_TRUE(with.lighting == without.lighting);
+  EXPECT_TRUE(with.render == without.render);
+  EXPECT_TRUE(with.output == without.output);
+  EXPECT_EQ(with.planner.piles.size(), without.planner.piles.size());
+  EXPECT_EQ(with.planner.start, without.planner.start);
+}
+}  // namespace schema_check
