@@ -24,6 +24,7 @@ add_subdirectory(planner)
 add_subdirectory(anim)
 add_subdirectory(render)
 add_subdirectory(shot)
+add_subdirectory(compare)
 add_subdirectory(pipeline)
 add_subdirectory(cli)
 

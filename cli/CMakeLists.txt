@@ -1,6 +1,7 @@
 add_executable(liondance
   animate_command.cpp
   assets_command.cpp
+  compare_command.cpp
   contact_sheet.cpp
   main.cpp
   piles_command.cpp
@@ -13,5 +14,6 @@ target_include_directories(liondance PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(liondance PRIVATE LIONDANCE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(liondance PRIVATE
   liondance::shot liondance::pipeline liondance::planner liondance::anim liondance::render
-  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO)
+  liondance::compare CLI11::CLI11
+  nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO)
 liondance_target_defaults(liondance)

@@ -1,6 +1,7 @@
 #pragma once
 // Each subcommand registers its options on the app and returns the exit code it will give.
 // Exit codes: 0 done, 2 bad input, 3 no path, 4 search limit reached, 1 other failures.
+// `compare` follows idiff instead: 0 PASS, 1 WARNING, 2 FAILURE (bad input included).
 
 #include <functional>
 
@@ -24,6 +25,7 @@ Runner add_version_command(CLI::App& app);
 Runner add_render_gltf_command(CLI::App& app);
 Runner add_assets_command(CLI::App& app);
 Runner add_animate_command(CLI::App& app);
+Runner add_compare_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 
 }  // namespace liondance::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add(cli::add_render_gltf_command);
   add(cli::add_assets_command);
   add(cli::add_animate_command);
+  add(cli::add_compare_command);
   add(cli::add_render_command);
 
   try {

@@ -21,5 +21,6 @@ add_subdirectory(cli)
 add_subdirectory(render)
 add_subdirectory(anim)
 add_subdirectory(pipeline)
+add_subdirectory(compare)
 
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)

@@ -1,0 +1,153 @@
+#include "compare/image.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string_view>
+
+#include "core/atomic_file.h"
+
+namespace liondance::compare {
+
+namespace fs = std::filesystem;
+
+int Image::find_channel(std::string_view name) const {
+  for (std::size_t c = 0; c < channels.size(); ++c)
+    if (channels[c] == name) return int(c);
+  return -1;
+}
+
+Image read_image(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw ReadError("cannot read " + path.string() + ": no such file");
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
+  if (!in) throw ReadError("cannot read " + path.string() + ": " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.deep || spec.depth > 1)
+    throw ReadError("cannot read " + path.string() + ": deep and volume images are not supported");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw ReadError("cannot read " + path.string() + ": empty image");
+
+  Image image;
+  image.width = spec.width;
+  image.height = spec.height;
+  for (int c = 0; c < spec.nchannels; ++c)
+    image.channels.push_back(spec.channel_name(c));
+  image.display_referred = !spec.format.is_floating_point();
+  image.pixels.resize(image.pixel_count() * std::size_t(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
+    throw ReadError("cannot read " + path.string() + ": " + in->geterror());
+  return image;
+}
+
+Image select_channels(const Image& image, const std::vector<int>& indices) {
+  Image out;
+  out.width = image.width;
+  out.height = image.height;
+  out.display_referred = image.display_referred;
+  for (int i : indices)
+    out.channels.push_back(image.channels.at(std::size_t(i)));
+  const std::size_t n = image.pixel_count(), from = image.channels.size(), to = indices.size();
+  out.pixels.resize(n * to);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t c = 0; c < to; ++c)
+      out.pixels[p * to + c] = image.pixels[p * from + std::size_t(indices[c])];
+  return out;
+}
+
+float srgb_encode(float linear) {
+  float v = std::clamp(linear, 0.0f, 1.0f);
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgb_decode(float encoded) {
+  float v = std::clamp(encoded, 0.0f, 1.0f);
+  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+std::vector<float> display_rgb(const Image& image) {
+  int r = image.find_channel("R"), g = image.find_channel("G"), b = image.find_channel("B");
+  if (r < 0 || g < 0 || b < 0) {
+    const int n = image.channel_count();
+    r = 0;
+    g = n >= 3 ? 1 : 0;
+    b = n >= 3 ? 2 : 0;
+  }
+  const int source[3] = {r, g, b};
+  const std::size_t n = image.pixel_count(), stride = image.channels.size();
+  std::vector<float> rgb(n * 3);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t c = 0; c < 3; ++c) {
+      float v = image.pixels[p * stride + std::size_t(source[c])];
+      if (std::isnan(v)) v = 0.0f;  // shown black; the numeric comparison reports it
+      rgb[p * 3 + c] = image.display_referred ? std::clamp(v, 0.0f, 1.0f) : srgb_encode(v);
+    }
+  return rgb;
+}
+
+Image downscale(const Image& image, int max_width, bool max_pool) {
+  if (max_width <= 0 || image.width <= max_width) return image;
+  const int block = (image.width + max_width - 1) / max_width;
+  Image out;
+  out.width = (image.width + block - 1) / block;
+  out.height = (image.height + block - 1) / block;
+  out.channels = image.channels;
+  out.display_referred = image.display_referred;
+  const std::size_t nc = image.channels.size();
+  out.pixels.assign(out.pixel_count() * nc, 0.0f);
+  for (int oy = 0; oy < out.height; ++oy)
+    for (int ox = 0; ox < out.width; ++ox)
+      for (std::size_t c = 0; c < nc; ++c) {
+        double sum = 0.0, peak = -INFINITY;
+        int count = 0;
+        for (int y = oy * block; y < std::min(image.height, (oy + 1) * block); ++y)
+          for (int x = ox * block; x < std::min(image.width, (ox + 1) * block); ++x) {
+            const float v = image.at(x, y, int(c));
+            sum += v;
+            peak = std::max(peak, double(v));
+            ++count;
+          }
+        out.pixels[(std::size_t(oy) * std::size_t(out.width) + std::size_t(ox)) * nc + c] =
+            float(max_pool ? peak : sum / count);
+      }
+  return out;
+}
+
+namespace {
+
+// Encodes in memory through OpenImageIO, then writes the bytes with write_file_atomically, so
+// a reader never sees a half-written image.
+void write_encoded(const fs::path& path, const OIIO::ImageSpec& spec, const float* pixels) {
+  OIIO::Filesystem::IOVecOutput memory;
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path.string(), &memory);
+  if (!out || !out->supports("ioproxy"))
+    throw std::runtime_error("cannot write " + path.string() +
+                             ": no image format for that extension");
+  if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) ||
+      !out->close())
+    throw std::runtime_error("cannot write " + path.string() + ": " + out->geterror());
+  const std::vector<unsigned char>& bytes = memory.buffer();
+  write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+}  // namespace
+
+void write_8bit(const fs::path& path, int width, int height, int channels, const float* pixels) {
+  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+  spec.attribute("Software", "liondance compare");
+  write_encoded(path, spec, pixels);
+}
+
+void write_exr(const fs::path& path, const Image& image) {
+  OIIO::ImageSpec spec(image.width, image.height, image.channel_count(), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = image.channels;
+  spec.attribute("Software", "liondance compare");
+  write_encoded(path, spec, image.pixels.data());
+}
+
+}  // namespace liondance::compare
