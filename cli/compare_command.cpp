@@ -257,6 +257,10 @@ Runner add_compare_command(CLI::App& app) {
                   "Reference layer holding the variance of the mean (NAME.R, NAME.G, ...)")
       ->capture_default_str()
       ->group("Statistical");
+  sub->add_option("--samples-aov", o.samples_aov,
+                  "The variance is per sample (liondance's variance AOV): divide by this "
+                  "sample-count layer (e.g. samples)")
+      ->group("Statistical");
   sub->add_option("--ref-variance", args->ref_variance,
                   "Variance image (a folder of same-named files for sequences)")
       ->group("Statistical");

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <sys/resource.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,7 @@ struct RenderArgs {
   std::string frames;
   std::string threads = "0";
   std::string spp;
+  std::string seed;
   std::string output;
   bool resume = false;
   bool preview = false;
@@ -51,6 +53,13 @@ struct RenderArgs {
 int bad_input(const std::string& message) {
   std::cerr << "liondance render: " << message << "\n";
   return kExitBadInput;
+}
+
+// This machine's name, for the log (a farm's manifest says which host rendered each frame).
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "";
+  return name;
 }
 
 double peak_memory_mb() {
@@ -101,6 +110,12 @@ int run_render(const RenderArgs& args) {
     if (!spp || *spp < 1 || *spp > (1u << 20))
       return bad_input("--spp must be a whole number >= 1, got '" + args.spp + "'");
     shot.render.spp = int(*spp);
+  }
+  if (!args.seed.empty()) {
+    std::optional<std::uint64_t> seed = parse_count(args.seed);
+    if (!seed || *seed > 2147483647u)
+      return bad_input("--seed must be in 0..2147483647, got '" + args.seed + "'");
+    shot.render.seed = std::uint32_t(*seed);
   }
   if (!args.output.empty()) {
     if (args.output.find('#') == std::string::npos ||
@@ -246,7 +261,8 @@ int run_render(const RenderArgs& args) {
                           {"spp", settings.spp},
                           {"rays_per_second", double(result.stats.rays) / trace},
                           {"nan_samples", result.stats.nan_samples},
-                          {"peak_memory_mb", peak_memory_mb()}}
+                          {"peak_memory_mb", peak_memory_mb()},
+                          {"host", host_name()}}
                .dump()
         << "\n";
     log.flush();
@@ -292,6 +308,7 @@ Runner add_render_command(CLI::App& app) {
                 "Write the preview movie and contact sheet even for one frame");
   sub->add_flag("--no-preview", args->no_preview, "No previews, movie or contact sheet");
   sub->add_option("--spp", args->spp, "Samples per pixel (overrides the shot's)");
+  sub->add_option("--seed", args->seed, "Sampler seed (overrides the shot's)");
   sub->add_option("--output", args->output,
                   "Output pattern (overrides the shot's), e.g. r/a.####.exr");
   sub->add_option("--log", args->log,

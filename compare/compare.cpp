@@ -108,10 +108,32 @@ PairReport compare_images(const Image& test_image, const Image& reference,
   if (!r.difference.problem.empty()) return r;
 
   if (options.statistical) {
-    const Image& var = variance ? *variance : ref_variance;
+    Image var = variance ? *variance : ref_variance;
     if (var.channels.empty())
       throw std::invalid_argument("the reference has no \"" + options.variance_aov +
                                   ".*\" channels and no separate variance image was given");
+    if (!options.samples_aov.empty()) {
+      // Variance of single samples -> variance of test - reference: sigma^2 (1/n_t + 1/n_r).
+      auto count_channel = [&](const Image& image) {
+        for (std::size_t c = 0; c < image.channels.size(); ++c)
+          if (image.channels[c] == options.samples_aov + ".Y" ||
+              image.channels[c] == options.samples_aov)
+            return int(c);
+        return -1;
+      };
+      const int nt = count_channel(test), nr = count_channel(ref);
+      if (nt < 0 || nr < 0 || var.width != ref.width || var.height != ref.height)
+        throw std::invalid_argument("the test and the reference need a \"" + options.samples_aov +
+                                    "\" sample-count channel (and the variance their size)");
+      const std::size_t vc = var.channels.size();
+      for (std::size_t i = 0; i < var.pixel_count(); ++i) {
+        const float n_t = test.pixels[i * test.channels.size() + std::size_t(nt)];
+        const float n_r = ref.pixels[i * ref.channels.size() + std::size_t(nr)];
+        const float scale = (n_t > 0 ? 1.0f / n_t : 0.0f) + (n_r > 0 ? 1.0f / n_r : 0.0f);
+        for (std::size_t c = 0; c < vc; ++c)
+          var.pixels[i * vc + c] *= scale;
+      }
+    }
     Image p_values;
     r.statistical = statistical_test(test, ref, var, options.statistical_options, &p_values);
     r.verdict = r.statistical->verdict;  // replaces the thresholds' verdict

@@ -27,6 +27,11 @@ struct CompareOptions {
   bool statistical = false;
   std::string variance_aov = "variance";
   std::filesystem::path ref_variance;
+  // When set, the variance is of single samples (as liondance's `variance` AOV), not of the
+  // mean. With n_t and n_r the test's and the reference's sample counts in this layer
+  // ("samples": the channel samples.Y, or the channel of that name), the variance of
+  // test - reference for independent renders is sigma^2 (1 / n_t + 1 / n_r).
+  std::string samples_aov;
   StatisticalOptions statistical_options;
   std::filesystem::path out_dir;  // a failed statistical test writes <name>.pvalue.exr here
 };

@@ -24,3 +24,9 @@ add_subdirectory(pipeline)
 add_subdirectory(compare)
 
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+
+# Reference frames of a tiny shot, rendered and compared (thresholds and the statistical test);
+# LIONDANCE_UPDATE_REFERENCES=1 rewrites them on purpose.
+add_test(NAME reference_frames
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/references/run-reference-test
+                 $<TARGET_FILE:liondance> ${CMAKE_BINARY_DIR}/reference-frames)

@@ -377,6 +377,54 @@ TEST(Statistical, SeparateVarianceFileAndMissingVariance) {
   EXPECT_GE(r.statistical->accept_percent, 99.75);
 }
 
+// A renderer's variance AOV is per sample: with --samples-aov the test divides it by the
+// sample counts, sigma^2 (1/n_t + 1/n_r). Per-sample variance v, test mean of n_t = 16 samples:
+// a test drawn from N(mean, v (1/16 + 1/256)) passes; read as a variance of the mean (no
+// samples-aov), the same image fails; and a 5-sigma bias fails either way.
+TEST(Statistical, PerSampleVarianceIsDividedByTheSampleCounts) {
+  const int w = 48, h = 48;
+  const Image mean = picture(w, h);
+  auto make = [&](double bias, bool per_sample_reference) {
+    StatisticalPair p;
+    p.reference =
+        solid(w, h, {"R", "G", "B", "samples.Y", "variance.R", "variance.G", "variance.B"}, 0.0f);
+    p.test = solid(w, h, {"R", "G", "B", "samples.Y"}, 0.0f);
+    Normal normal{7};
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        at(p.reference, x, y, 3) = 256.0f;
+        at(p.test, x, y, 3) = 16.0f;
+        for (int c = 0; c < 3; ++c) {
+          const float m = mean.at(x, y, c), v = 0.05f * (1.0f + m);  // per sample
+          const double sd = std::sqrt(double(v) * (1.0 / 16 + 1.0 / 256));
+          at(p.reference, x, y, c) = m;
+          at(p.reference, x, y, c + 4) = per_sample_reference ? v : v / 256.0f;
+          at(p.test, x, y, c) = float(m + sd * (bias + normal()));
+        }
+      }
+    return p;
+  };
+  CompareOptions o;
+  o.statistical = true;
+  o.samples_aov = "samples";
+  StatisticalPair p = make(0.0, true);
+  PairReport r = compare_images(p.test, p.reference, o);
+  ASSERT_TRUE(r.statistical) << r.error;
+  EXPECT_EQ(r.verdict, Verdict::kPass);
+  EXPECT_GE(r.statistical->accept_percent, 99.75);
+  o.samples_aov.clear();
+  p = make(0.0, false);  // the reference holds the variance of its own 256-sample mean only
+  r = compare_images(p.test, p.reference, o);
+  EXPECT_EQ(r.verdict, Verdict::kFailure) << "the test's own noise is far larger";
+  o.samples_aov = "samples";
+  p = make(5.0, true);
+  r = compare_images(p.test, p.reference, o);
+  EXPECT_EQ(r.verdict, Verdict::kFailure);
+  o.samples_aov = "counts";
+  p = make(0.0, true);
+  EXPECT_THROW(compare_images(p.test, p.reference, o), std::invalid_argument);
+}
+
 // --- files, sequences, the binary ---
 
 TEST(Files, UnreadableInputIsAFailureNamingTheFile) {
