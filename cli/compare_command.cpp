@@ -16,6 +16,8 @@
 #include "cli/commands.h"
 #include "compare/compare.h"
 #include "compare/html_report.h"
+#include "render/colour.h"
+#include "render/preview.h"
 
 namespace liondance::cli {
 
@@ -28,7 +30,7 @@ using compare::Verdict;
 struct CompareArgs {
   std::string test, reference;
   compare::CompareOptions options;
-  std::string flip_heatmap, html, out_dir, ref_variance;
+  std::string flip_heatmap, html, out_dir, ref_variance, ocio;
   bool json = false;
 };
 
@@ -142,6 +144,25 @@ int run_compare(CompareArgs& args) {
     std::cerr << "liondance compare: --flip-ppd must be positive and --alpha in (0, 1)\n";
     return kExitBadInput;
   }
+  // Linear images are shown (FLIP, thumbnails) through the OCIO display/view the previews use,
+  // from the colour space their files are tagged with.
+  std::shared_ptr<render::ColourConfig> colour;
+  try {
+    colour = std::make_shared<render::ColourConfig>(render::ColourConfig::load(args.ocio));
+  } catch (const std::exception& e) {
+    std::cerr << "liondance compare: --ocio: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const render::PreviewView view = render::resolve_preview_view(*colour);
+  o.display = [colour, view](std::vector<float>& rgb, const std::string& space) {
+    if (colour->colour_space(space).empty()) return false;
+    try {
+      colour->apply_display_view(rgb.data(), rgb.size() / 3, 3, space, view.display, view.view);
+    } catch (const std::exception&) {
+      return false;
+    }
+    return true;
+  };
   o.flip_heatmap = args.flip_heatmap;
   o.out_dir = args.out_dir;
   o.ref_variance = args.ref_variance;
@@ -276,6 +297,8 @@ Runner add_compare_command(CLI::App& app) {
   sub->add_option("--html", args->html, "Sequence report (default TEST/compare.html)");
   sub->add_option("--out-dir", args->out_dir, "Folder for p-value images of failed tests");
   sub->add_flag("--json", args->json, "Print the metrics as one JSON object");
+  sub->add_option("--ocio", args->ocio,
+                  "OCIO config for showing linear images (default: $OCIO, else the project's)");
   return [args] {
     try {
       return run_compare(*args);

@@ -148,7 +148,8 @@ PairReport compare_images(const Image& test_image, const Image& reference,
   if (options.flip) {
     // FLIP judges what a viewer sees: both images through the sRGB display transform
     const FlipResult f =
-        flip(display_rgb(test), display_rgb(ref), ref.width, ref.height, options.flip_options);
+        flip(display_rgb(test, &options.display), display_rgb(ref, &options.display), ref.width,
+             ref.height, options.flip_options);
     r.flip = f.stats;
     if (f.stats.mean > options.flip_fail) {
       r.flip_failed = true;
@@ -225,11 +226,12 @@ SequenceReport compare_sequences(const fs::path& test_dir, const fs::path& refer
 
         // Thumbnails through the display transform; the diff max-pooled so spikes stay visible
         f.new_image = images + "/" + stem + ".new.png";
-        write_thumbnail(page_dir / f.new_image, rgb_image(display_rgb(t), t.width, t.height),
-                        false);
+        write_thumbnail(page_dir / f.new_image,
+                        rgb_image(display_rgb(t, &options.display), t.width, t.height), false);
         f.reference_image = images + "/" + stem + ".ref.png";
         write_thumbnail(page_dir / f.reference_image,
-                        rgb_image(display_rgb(ref), ref.width, ref.height), false);
+                        rgb_image(display_rgb(ref, &options.display), ref.width, ref.height),
+                        false);
         if (t.width == ref.width && t.height == ref.height) {
           f.diff_image = images + "/" + stem + ".diff.png";
           write_thumbnail(page_dir / f.diff_image, diff_image(t, ref), true);

@@ -34,6 +34,9 @@ struct CompareOptions {
   std::string samples_aov;
   StatisticalOptions statistical_options;
   std::filesystem::path out_dir;  // a failed statistical test writes <name>.pvalue.exr here
+  // How linear images are shown (FLIP, thumbnails): the command line wires in the OCIO
+  // display/view; unset, plain sRGB of Rec.709.
+  DisplayTransform display;
 };
 
 struct PairReport {

@@ -38,6 +38,7 @@ Image read_image(const fs::path& path) {
   for (int c = 0; c < spec.nchannels; ++c)
     image.channels.push_back(spec.channel_name(c));
   image.display_referred = !spec.format.is_floating_point();
+  image.colour_space = spec.get_string_attribute("oiio:ColorSpace");
   image.pixels.resize(image.pixel_count() * std::size_t(spec.nchannels));
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
     throw ReadError("cannot read " + path.string() + ": " + in->geterror());
@@ -69,7 +70,7 @@ float srgb_decode(float encoded) {
   return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
-std::vector<float> display_rgb(const Image& image) {
+std::vector<float> display_rgb(const Image& image, const DisplayTransform* display) {
   int r = image.find_channel("R"), g = image.find_channel("G"), b = image.find_channel("B");
   if (r < 0 || g < 0 || b < 0) {
     const int n = image.channel_count();
@@ -83,9 +84,17 @@ std::vector<float> display_rgb(const Image& image) {
   for (std::size_t p = 0; p < n; ++p)
     for (std::size_t c = 0; c < 3; ++c) {
       float v = image.pixels[p * stride + std::size_t(source[c])];
-      if (std::isnan(v)) v = 0.0f;  // shown black; the numeric comparison reports it
-      rgb[p * 3 + c] = image.display_referred ? std::clamp(v, 0.0f, 1.0f) : srgb_encode(v);
+      if (!std::isfinite(v)) v = 0.0f;  // shown black; the numeric comparison reports it
+      rgb[p * 3 + c] = v;
     }
+  if (!image.display_referred && display && *display && !image.colour_space.empty() &&
+      (*display)(rgb, image.colour_space)) {
+    for (float& v : rgb)
+      v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+    return rgb;
+  }
+  for (float& v : rgb)
+    v = image.display_referred ? std::clamp(v, 0.0f, 1.0f) : srgb_encode(v);
   return rgb;
 }
 

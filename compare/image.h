@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -19,6 +20,8 @@ struct Image {
   // True when the file held integer samples (PNG, JPEG, 8/16-bit TIFF): display-encoded values
   // in [0,1]. False for float files (EXR), which hold scene-linear Rec.709.
   bool display_referred = false;
+  // The file's colour-space tag (oiio:ColorSpace, e.g. "ACEScg"); empty when it has none.
+  std::string colour_space;
 
   int channel_count() const { return int(channels.size()); }
   std::size_t pixel_count() const { return std::size_t(width) * std::size_t(height); }
@@ -46,10 +49,16 @@ Image select_channels(const Image& image, const std::vector<int>& indices);
 float srgb_encode(float linear);
 float srgb_decode(float encoded);
 
+// Turns scene-linear RGB (3 floats a pixel, in colour space `space`) into display-encoded
+// values in place (an OCIO display/view, wired in by the command line); false when it cannot
+// (an unknown space), and the plain sRGB encoding of Rec.709 is used instead.
+using DisplayTransform = std::function<bool(std::vector<float>& rgb, const std::string& space)>;
+
 // Display RGB (3 floats per pixel, in [0,1]) of what a viewer shows: display-referred images as
-// they are, linear ones clamped to [0,1] and sRGB encoded. Uses the channels R,G,B when present,
+// they are, linear ones through `display` when given (and their space is tagged), else clamped
+// to [0,1] and sRGB encoded. Uses the channels R,G,B when present,
 // else the first three; a one- or two-channel image shows its first channel as grey.
-std::vector<float> display_rgb(const Image& image);
+std::vector<float> display_rgb(const Image& image, const DisplayTransform* display = nullptr);
 
 // Shrinks to at most `max_width` pixels wide (aspect kept) by averaging each block, or taking its
 // maximum when `max_pool` (so one bad pixel stays visible in a small diff image).
