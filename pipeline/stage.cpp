@@ -103,6 +103,31 @@ Stage make_stage(const shot::Shot& shot, const anim::Cast& cast,
   }
   floor.indices = {0, 1, 2, 0, 2, 3};
   proto->meshes = {std::move(poles), std::move(plates), std::move(floor)};
+  // Lamps: UV spheres with an emissive material each.
+  for (std::size_t i = 0; i < shot.lighting.lamps.size(); ++i) {
+    const shot::LampInput& lamp = shot.lighting.lamps[i];
+    const std::string name = "stage/lamp" + std::to_string(i);
+    render::Mesh m = empty_mesh(name.c_str(), name.c_str());
+    constexpr int kRings = 8, kSegments = 16;
+    for (int a = 0; a <= kRings; ++a)
+      for (int b = 0; b <= kSegments; ++b) {
+        const double th = kPi * a / kRings, ph = 2 * kPi * b / kSegments;
+        const double nx = std::sin(th) * std::cos(ph), ny = std::sin(th) * std::sin(ph),
+                     nz = std::cos(th);
+        m.positions[0].push_back(y_up(lamp.position[0] + lamp.radius * nx,
+                                      lamp.position[1] + lamp.radius * ny,
+                                      lamp.position[2] + lamp.radius * nz));
+        m.normals[0].push_back(y_up(nx, ny, nz));
+        m.uvs.push_back({float(b) / kSegments, float(a) / kRings});
+      }
+    for (int a = 0; a < kRings; ++a)
+      for (int b = 0; b < kSegments; ++b) {
+        const auto i0 = std::uint32_t(a * (kSegments + 1) + b), i1 = i0 + 1,
+                   i2 = i0 + kSegments + 1, i3 = i2 + 1;
+        m.indices.insert(m.indices.end(), {i0, i2, i1, i1, i2, i3});
+      }
+    proto->meshes.push_back(std::move(m));
+  }
   stage.prototype = std::move(proto);
 
   render::Material pole;
@@ -120,6 +145,16 @@ Stage make_stage(const shot::Shot& shot, const anim::Cast& cast,
   ground.roughness = 0.9f;
   ground.specular = 0.3f;
   stage.materials = {pole, plate, ground};
+  for (std::size_t i = 0; i < shot.lighting.lamps.size(); ++i) {
+    const shot::LampInput& lamp = shot.lighting.lamps[i];
+    render::Material m;
+    m.name = "stage/lamp" + std::to_string(i);
+    m.base_colour = render::RGB{0.0f, 0.0f, 0.0f};
+    m.specular = 0.0f;
+    m.emission = working_d(lamp.colour);
+    m.emissive_strength = float(lamp.intensity);
+    stage.materials.push_back(m);
+  }
 
   // The cast's materials (names are unique per asset; the first one of a name wins).
   for (const anim::CastMember& member : cast.members())

@@ -67,7 +67,22 @@ class LookReader : public FieldReader {
   void lighting(const JsonValue& v, LightingInput& l) const {
     const std::string p = "/lighting";
     expect(v, Kind::kObject, p);
-    only<3>(v, p, {"sun", "sky", "ground_colour"});
+    only<4>(v, p, {"sun", "sky", "ground_colour", "lamps"});
+    if (auto* x = v.find("lamps")) {
+      expect(*x, Kind::kArray, p + "/lamps");
+      for (std::size_t i = 0; i < x->elements.size(); ++i) {
+        const JsonValue& e = x->elements[i];
+        const std::string q = pointer_append(p + "/lamps", i);
+        expect(e, Kind::kObject, q);
+        only<4>(e, q, {"position", "radius", "colour", "intensity"});
+        LampInput lamp;
+        lamp.position = vec3(member(e, q, "position"), q + "/position");
+        if (auto* y = e.find("radius")) lamp.radius = number_in(*y, q + "/radius", 0.001, 100);
+        if (auto* y = e.find("colour")) lamp.colour = colour(*y, q + "/colour");
+        if (auto* y = e.find("intensity")) lamp.intensity = number_in(*y, q + "/intensity", 0, 1e9);
+        l.lamps.push_back(lamp);
+      }
+    }
     if (auto* x = v.find("ground_colour")) l.ground_colour = colour(*x, p + "/ground_colour");
     if (auto* s = v.find("sun")) {
       const std::string q = p + "/sun";

@@ -108,9 +108,21 @@ struct SkyInput {
   friend bool operator==(const SkyInput&, const SkyInput&) = default;
 };
 
+// A small spherical lamp (an emissive sphere the path tracer samples like any emitter): its
+// surface radiance is colour x intensity.
+struct LampInput {
+  std::array<double, 3> position{0.0, 0.0, 3.0};
+  double radius = 0.1;
+  std::array<double, 3> colour{1.0, 0.9, 0.8};
+  double intensity = 10.0;
+
+  friend bool operator==(const LampInput&, const LampInput&) = default;
+};
+
 struct LightingInput {
   SunInput sun;
   SkyInput sky;
+  std::vector<LampInput> lamps;
   std::array<double, 3> ground_colour{0.30, 0.26, 0.22};  // the floor under the poles
 
   friend bool operator==(const LightingInput&, const LightingInput&) = default;

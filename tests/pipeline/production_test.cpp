@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "render/math.h"
+#include "render/renderer.h"
 
 namespace liondance::pipeline {
 namespace {
@@ -111,6 +112,39 @@ TEST(Production, FixedCameraAndNoMotionBlur) {
   for (const render::Mesh& m : s.meshes)
     EXPECT_EQ(m.positions.size(), 1u);
   EXPECT_EQ(s.camera.shutter_close, s.camera.shutter_open);
+}
+
+}  // namespace
+}  // namespace liondance::pipeline
+
+namespace liondance::pipeline {
+namespace {
+
+double mean_beauty(const render::Scene& scene, render::RenderSettings s) {
+  s.threads = 2;
+  const render::RenderResult r = render::render(scene, s);
+  const std::vector<float>& px = r.film.layer("beauty").pixels;
+  double sum = 0;
+  for (std::size_t i = 0; i < px.size(); i += 4)
+    sum += px[i] + px[i + 1] + px[i + 2];
+  return sum / double(px.size() / 4);
+}
+
+// A lamp is an emitter the path tracer finds: in a night shot (no sun, no sky) the frame is
+// black without it and lit with it.
+TEST(Production, LampsLightANightShot) {
+  TempDir dir;
+  const std::string night = R"(, "lighting": {"sun": {"enabled": false}, "sky": {"type": "none"})";
+  const Production dark(tiny_shot(night + "}"), dir.path);
+  const Production lit(
+      tiny_shot(night +
+                R"(, "lamps": [{"position": [2, -2, 3], "radius": 0.2, "intensity": 50}]})"),
+      dir.path);
+  const render::Scene with = lit.scene(3);
+  ASSERT_EQ(with.prototypes.size(), 1u);
+  EXPECT_EQ(with.prototypes[0]->meshes.back().name, "stage/lamp0");
+  EXPECT_EQ(mean_beauty(dark.scene(3), dark.settings(3, 2)), 0.0);
+  EXPECT_GT(mean_beauty(with, lit.settings(3, 2)), 0.01);
 }
 
 }  // namespace
