@@ -1,4 +1,5 @@
 #include "compare/html_report.h"
+#include "core/markup.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,29 +9,6 @@
 namespace liondance::compare {
 
 namespace {
-
-std::string escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // A relative link: everything but unreserved characters and '/' percent-encoded.
 std::string url(std::string_view path) {
@@ -48,17 +26,17 @@ std::string url(std::string_view path) {
 }
 
 std::string img(const std::string& path, const char* cls, const std::string& alt) {
-  return "<img class=\"" + std::string(cls) + "\" src=\"" + url(path) + "\" alt=\"" + escape(alt) +
-         "\">";
+  return "<img class=\"" + std::string(cls) + "\" src=\"" + url(path) + "\" alt=\"" +
+         escape_markup(alt) + "\">";
 }
 
 std::string metrics(const PairReport& p) {
   const DifferenceResult& d = p.difference;
-  if (!p.error.empty()) return "<span class=\"problem\">" + escape(p.error) + "</span>";
-  if (!d.problem.empty()) return "<span class=\"problem\">" + escape(d.problem) + "</span>";
+  if (!p.error.empty()) return "<span class=\"problem\">" + escape_markup(p.error) + "</span>";
+  if (!d.problem.empty()) return "<span class=\"problem\">" + escape_markup(d.problem) + "</span>";
   std::string m = "<dl>";
   auto item = [&](const std::string& name, const std::string& value) {
-    m += "<dt>" + name + "</dt><dd>" + escape(value) + "</dd>";
+    m += "<dt>" + name + "</dt><dd>" + escape_markup(value) + "</dd>";
   };
   item("mean error", format_number(d.mean_error));
   item("RMS error", format_number(d.rms_error));
@@ -125,12 +103,12 @@ std::string html_report(const SequenceReport& report, const std::filesystem::pat
   const Thresholds& t = options.thresholds;
 
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += "<title>liondance compare: " + escape(test_dir.string()) + " against " +
-       escape(reference_dir.string()) + "</title>\n<style>" + kStyle +
+  h += "<title>liondance compare: " + escape_markup(test_dir.string()) + " against " +
+       escape_markup(reference_dir.string()) + "</title>\n<style>" + kStyle +
        "</style>\n</head>\n<body>\n";
   h += "<h1>liondance compare: " + std::string(verdict_name(report.verdict)) + "</h1>\n";
-  h += "<p>New <code>" + escape(test_dir.string()) + "</code> against reference <code>" +
-       escape(reference_dir.string()) + "</code>: " + std::to_string(report.frames.size()) +
+  h += "<p>New <code>" + escape_markup(test_dir.string()) + "</code> against reference <code>" +
+       escape_markup(reference_dir.string()) + "</code>: " + std::to_string(report.frames.size()) +
        " frames, " + std::to_string(counts[0]) + " PASS, " + std::to_string(counts[1]) +
        " WARNING, " + std::to_string(counts[2]) + " FAILURE.</p>\n";
 
@@ -150,7 +128,7 @@ std::string html_report(const SequenceReport& report, const std::filesystem::pat
   if (options.flip)
     settings += "; FLIP at " + format_number(options.flip_options.pixels_per_degree) +
                 " pixels per degree, fail over " + format_number(options.flip_fail);
-  h += "<p>Settings: " + escape(settings) +
+  h += "<p>Settings: " + escape_markup(settings) +
        ". Hover over (or click) an image to see the reference; the diff is |new &minus; "
        "reference| &times; 16.</p>\n";
 
@@ -160,7 +138,7 @@ std::string html_report(const SequenceReport& report, const std::filesystem::pat
   h += "<th>metrics</th></tr>\n";
   for (const FrameReport& f : report.frames) {
     const char* verdict = verdict_name(f.pair.verdict);
-    h += "<tr class=\"frame " + std::string(verdict) + "\"><td>" + escape(f.name) +
+    h += "<tr class=\"frame " + std::string(verdict) + "\"><td>" + escape_markup(f.name) +
          "</td><td class=\"verdict\">" + verdict + "</td><td>";
     if (!f.new_image.empty())
       h += "<div class=\"swap\">" + img(f.new_image, "new", "new " + f.name) +

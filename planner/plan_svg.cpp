@@ -1,4 +1,5 @@
 #include "planner/plan_svg.h"
+#include "core/markup.h"
 
 #include <algorithm>
 #include <charconv>
@@ -39,37 +40,6 @@ std::string metres(double v) {
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 2);
   return std::string(buf, res.ptr) + " m";
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // Control characters other than tab/newline are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
-          out += ' ';
-        else
-          out += c;
-    }
-  }
-  return out;
 }
 
 // Height ramp: pale sand (low) through orange to dark rust (high); it stays clear of the four
@@ -171,7 +141,7 @@ std::string plan_svg(const Piles& piles, const std::vector<Configuration>& confi
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" +
        num(height) + "\" viewBox=\"0 0 " + num(width) + " " + num(height) +
        "\" font-family=\"DejaVu Sans, Arial, sans-serif\">\n";
-  if (!options.title.empty()) s += "<title>" + xml_escape(options.title) + "</title>\n";
+  if (!options.title.empty()) s += "<title>" + escape_markup(options.title) + "</title>\n";
 
   // Shared definitions: the height gradient and the arrowheads of the start and goal.
   s += "<defs>\n<linearGradient id=\"ld-height-ramp\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\">\n";
@@ -191,7 +161,7 @@ std::string plan_svg(const Piles& piles, const std::vector<Configuration>& confi
   if (!options.title.empty())
     s += "<text class=\"title\" x=\"" + num(width / 2) + "\" y=\"" + num(pad + 14.0) +
          "\" font-size=\"18\" font-weight=\"bold\" text-anchor=\"middle\">" +
-         xml_escape(options.title) + "</text>\n";
+         escape_markup(options.title) + "</text>\n";
 
   // Plates, shaded by height, with their index
   std::vector<bool> raised(piles.size(), false);

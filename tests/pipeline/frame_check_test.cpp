@@ -1,7 +1,9 @@
 #include "pipeline/frame_check.h"
 
 #include <gtest/gtest.h>
+
 #include <stdlib.h>
+#include "tests/temp_dir.h"
 
 #include "render/exr_output.h"
 #include "render/film.h"
@@ -12,14 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string p = (fs::temp_directory_path() / "liondance_check_XXXXXX").string();
-    path = mkdtemp(p.data());
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using test_support::TempDir;
 
 fs::path write_frame(const fs::path& path, int w, int h, float value) {
   render::Film film = render::Film::make(w, h);

@@ -1,7 +1,9 @@
 #include "pipeline/plan_cache.h"
 
 #include <gtest/gtest.h>
+
 #include <stdlib.h>
+#include "tests/temp_dir.h"
 
 #include <fstream>
 
@@ -12,14 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string p = (fs::temp_directory_path() / "liondance_pipeline_XXXXXX").string();
-    path = mkdtemp(p.data());
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using test_support::TempDir;
 
 shot::PlannerInput input(std::uint64_t seed) {
   const planner::Layout layout = planner::generate_layout({planner::LayoutKind::kGrid, 0, seed, 0});

@@ -1,7 +1,9 @@
 #include "pipeline/production.h"
 
 #include <gtest/gtest.h>
+
 #include <stdlib.h>
+#include "tests/temp_dir.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,14 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string p = (fs::temp_directory_path() / "liondance_production_XXXXXX").string();
-    path = mkdtemp(p.data());
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using test_support::TempDir;
 
 shot::Shot tiny_shot(const std::string& extra = "",
                      const std::string& render = R"({"width": 64, "height": 36, "spp": 2})") {

@@ -1,25 +1,8 @@
 #pragma once
-// A fresh directory under the system temp folder for one test, removed with everything in it.
+// The render tests' temporary directory: the shared one (tests/temp_dir.h).
 
-#include <gtest/gtest.h>
-#include <stdlib.h>
-
-#include <filesystem>
-#include <string>
+#include "tests/temp_dir.h"
 
 namespace liondance::render {
-
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "liondance_render_test_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) ADD_FAILURE() << "mkdtemp failed";
-    path = pattern;
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
-
+using TempDir = test_support::TempDir;
 }  // namespace liondance::render
