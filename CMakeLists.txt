@@ -26,6 +26,7 @@ add_subdirectory(render)
 add_subdirectory(shot)
 add_subdirectory(compare)
 add_subdirectory(pipeline)
+add_subdirectory(farm)
 add_subdirectory(cli)
 
 if(LIONDANCE_BUILD_TESTS)

@@ -3,6 +3,7 @@ add_executable(liondance
   assets_command.cpp
   compare_command.cpp
   contact_sheet.cpp
+  farm_command.cpp
   main.cpp
   piles_command.cpp
   plan_command.cpp
@@ -13,7 +14,7 @@ add_executable(liondance
 target_include_directories(liondance PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(liondance PRIVATE LIONDANCE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(liondance PRIVATE
-  liondance::shot liondance::pipeline liondance::planner liondance::anim liondance::render
+  liondance::shot liondance::pipeline liondance::farm liondance::planner liondance::anim liondance::render
   liondance::compare CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO)
 liondance_target_defaults(liondance)

@@ -27,5 +27,6 @@ Runner add_assets_command(CLI::App& app);
 Runner add_animate_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
+Runner add_farm_command(CLI::App& app);
 
 }  // namespace liondance::cli

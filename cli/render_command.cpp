@@ -80,20 +80,6 @@ std::vector<render::ImageLayer> chosen_layers(const render::Film& film, const sh
   return out;
 }
 
-// Channels a complete frame of this shot has (for --resume).
-std::vector<std::string> expected_channels(const shot::Shot& shot) {
-  std::vector<std::string> c{"R", "G", "B", "A"};
-  for (const std::string& a : shot.render.aovs) {
-    if (a == "Z") c.push_back("Z");
-    if (a == "albedo") c.push_back("albedo.R");
-    if (a == "N") c.push_back("N.X");
-    if (a == "P") c.push_back("P.X");
-    if (a == "variance") c.push_back("variance.R");
-    if (a == "samples") c.push_back("samples.Y");
-  }
-  return c;
-}
-
 int run_render(const RenderArgs& args) {
   std::optional<std::uint64_t> threads = parse_count(args.threads);
   if (!threads || *threads > 4096)
@@ -171,7 +157,7 @@ int run_render(const RenderArgs& args) {
                         : out_dir / (pipeline::shot_name(shot.file) + ".render.jsonl");
   std::ofstream log(log_path, std::ios::app);
   if (!log) return bad_input("cannot open the log " + log_path.string());
-  const std::vector<std::string> channels = expected_channels(shot);
+  const std::vector<std::string> channels = pipeline::expected_channels(shot.render);
   if (!args.quiet)
     std::cerr << fmt::format("liondance render: {}: {} steps, {:.2f} s, plan {}; {} frames ({})\n",
                              shot.file, prod.steps(), prod.duration(),

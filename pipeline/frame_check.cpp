@@ -7,6 +7,19 @@
 
 namespace liondance::pipeline {
 
+std::vector<std::string> expected_channels(const shot::RenderInput& render) {
+  std::vector<std::string> c{"R", "G", "B", "A"};
+  for (const std::string& a : render.aovs) {
+    if (a == "Z") c.push_back("Z");
+    if (a == "albedo") c.push_back("albedo.R");
+    if (a == "N") c.push_back("N.X");
+    if (a == "P") c.push_back("P.X");
+    if (a == "variance") c.push_back("variance.R");
+    if (a == "samples") c.push_back("samples.Y");
+  }
+  return c;
+}
+
 FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
                        const std::vector<std::string>& channels) {
   FrameCheck out;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "shot/shot.h"
+
 namespace liondance::pipeline {
 
 struct FrameCheck {
@@ -14,6 +16,10 @@ struct FrameCheck {
   std::string problem;  // why not, in words ("missing", "truncated: ...", "640x360, expected ...")
   std::uint64_t pixel_hash = 0;  // FNV-1a of every channel's float bits (valid when ok)
 };
+
+// The channels every complete frame of a shot has: R, G, B, A and one of each AOV the render
+// settings ask for (albedo.R, N.X, Z, P.X, variance.R, samples.Y).
+std::vector<std::string> expected_channels(const shot::RenderInput& render);
 
 // `channels`: names that must be present (e.g. "R", "G", "B", "A", "N.X"); empty: any.
 FrameCheck check_frame(const std::filesystem::path& path, int width, int height,

@@ -21,6 +21,7 @@ add_subdirectory(cli)
 add_subdirectory(render)
 add_subdirectory(anim)
 add_subdirectory(pipeline)
+add_subdirectory(farm)
 add_subdirectory(compare)
 
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
