@@ -566,6 +566,47 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
       configurations_(std::move(configurations)),
       rhythm_(rhythm),
       skeletons_{head, tail} {
+  validate_input();
+  build_plants();
+  const std::vector<double> rule_yaw = choose_foot_yaws();
+  build_swings();
+  build_keys();
+  build_actions();
+  refine_foot_yaws(rule_yaw);
+}
+
+Performance::Performance(planner::Piles piles, std::vector<planner::Configuration> configurations,
+                         const Rhythm& rhythm, const PerformanceSearch& search,
+                         const Skeleton& head, const Skeleton& tail)
+    : piles_(std::move(piles)),
+      configurations_(std::move(configurations)),
+      rhythm_(rhythm),
+      skeletons_{head, tail} {
+  validate_input();
+  build_plants();
+  if (search.keys.size() != configurations_.size() || search.plant_yaws.size() != plants_.size())
+    throw std::invalid_argument(
+        "performance: the search is for another plan (" + std::to_string(search.keys.size()) +
+        " keys, " + std::to_string(search.plant_yaws.size()) + " plants; expected " +
+        std::to_string(configurations_.size()) + " and " + std::to_string(plants_.size()) + ")");
+  // The state the searching constructor ends in: final yaws, swings built from them, keys, and
+  // actions (whose times do not depend on the yaws).
+  for (std::size_t p = 0; p < plants_.size(); ++p)
+    plants_[p].yaw = search.plant_yaws[p];
+  build_swings();
+  keys_ = search.keys;
+  build_actions();
+}
+
+PerformanceSearch Performance::search() const {
+  PerformanceSearch s;
+  s.keys = keys_;
+  for (const Plant& p : plants_)
+    s.plant_yaws.push_back(p.yaw);
+  return s;
+}
+
+void Performance::validate_input() const {
   validate(rhythm_);
   if (configurations_.empty()) throw std::invalid_argument("performance: no configurations");
   for (std::size_t i = 0; i < configurations_.size(); ++i) {
@@ -582,11 +623,6 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
       throw std::invalid_argument("performance: transition " + std::to_string(i - 1) + " moves " +
                                   std::to_string(moved) + " legs (one expected)");
   }
-  build_plants();
-  const std::vector<double> rule_yaw = choose_foot_yaws();
-  build_swings();
-  build_keys();
-  refine_foot_yaws(rule_yaw);
 }
 
 double Performance::step_begin(std::size_t step) const {
@@ -909,7 +945,6 @@ KeyPosture Performance::rule_key(std::size_t i, int d, double bend, double shift
 void Performance::build_keys() {
   const std::size_t n = configurations_.size();
   keys_.assign(n, {});
-  actions_.clear();
 
   auto trunk = [&](std::size_t i, int d, double bend, double shift, double dip) {
     return rule_key(i, d, bend, shift, dip);
@@ -1000,8 +1035,12 @@ void Performance::build_keys() {
       keys_[i][kTailDancer] = chosen;
     }
   }
+}
 
-  // Actions: one edge of the stance action graph per footstep.
+// Actions: one edge of the stance action graph per footstep.
+void Performance::build_actions() {
+  const std::size_t n = configurations_.size();
+  actions_.clear();
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Swing& w = swings_[i];
     const int d = dancer_of_leg(w.leg);

@@ -122,6 +122,13 @@ struct KeyPosture {
   Stance stance = Stance::kReady;
 };
 
+// The outcome of a Performance's searches (its key postures and the feet's refined yaws):
+// enough to rebuild the same performance without searching again.
+struct PerformanceSearch {
+  std::vector<std::array<KeyPosture, 2>> keys;  // per configuration: head dancer, tail dancer
+  std::vector<double> plant_yaws;               // per plant
+};
+
 class Performance {
  public:
   static constexpr double kClearance = 0.10;  // sole above every plate under the swing corridor
@@ -132,6 +139,14 @@ class Performance {
   Performance(planner::Piles piles, std::vector<planner::Configuration> configurations,
               const Rhythm& rhythm = {}, const Skeleton& head = make_skeleton(),
               const Skeleton& tail = make_skeleton());
+
+  // The same performance again from an earlier one's search() (same piles, configurations,
+  // rhythm and skeletons): bitwise the same poses, without the searches (a farm task starts
+  // faster). Throws std::invalid_argument when the search does not fit the configurations.
+  Performance(planner::Piles piles, std::vector<planner::Configuration> configurations,
+              const Rhythm& rhythm, const PerformanceSearch& search,
+              const Skeleton& head = make_skeleton(), const Skeleton& tail = make_skeleton());
+  PerformanceSearch search() const;
 
   // Both dancers at time t (seconds; clamped to [0, duration()]). Depends on t and the
   // constructor's inputs only: any frame alone, in any order, gives bitwise the same result.
@@ -171,7 +186,9 @@ class Performance {
   // the search's free parameters.
   KeyPosture rule_key(std::size_t configuration, int dancer, double bend, double shift,
                       double dip) const;
+  void validate_input() const;
   void build_keys();
+  void build_actions();
   void build_swings();
 
   planner::Piles piles_;

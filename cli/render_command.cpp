@@ -159,10 +159,11 @@ int run_render(const RenderArgs& args) {
   if (!log) return bad_input("cannot open the log " + log_path.string());
   const std::vector<std::string> channels = pipeline::expected_channels(shot.render);
   if (!args.quiet)
-    std::cerr << fmt::format("liondance render: {}: {} steps, {:.2f} s, plan {}; {} frames ({})\n",
-                             shot.file, prod.steps(), prod.duration(),
-                             prod.plan_from_cache() ? "from cache" : "computed", frames.size(),
-                             pipeline::format_frame_list(frames));
+    std::cerr << fmt::format(
+        "liondance render: {}: {} steps, {:.2f} s, plan {}, animation {}; {} frames ({})\n",
+        shot.file, prod.steps(), prod.duration(), prod.plan_from_cache() ? "cached" : "computed",
+        prod.performance_from_cache() ? "cached" : "computed", frames.size(),
+        pipeline::format_frame_list(frames));
 
   const auto range_start = std::chrono::steady_clock::now();
   double rendered_seconds = 0;

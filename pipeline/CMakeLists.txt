@@ -3,6 +3,7 @@
 add_library(liondance_pipeline
   frame_check.cpp
   frame_list.cpp
+  performance_cache.cpp
   plan_cache.cpp
   production.cpp
   review.cpp

@@ -7,6 +7,7 @@
 #include "anim/lion_rig.h"
 #include "anim/performance.h"
 #include "anim/skinning.h"
+#include "pipeline/performance_cache.h"
 #include "pipeline/plan_cache.h"
 #include "pipeline/stage.h"
 #include "render/colour.h"
@@ -28,6 +29,7 @@ render::Vec3 y_up(double x, double y, double z) {
 struct Production::Impl {
   shot::Shot shot;
   bool from_cache = false;
+  bool performance_from_cache = false;
   std::unique_ptr<anim::Performance> performance;
   std::unique_ptr<anim::Cast> cast;
   std::unique_ptr<render::ColourConfig> colour;
@@ -84,8 +86,9 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
         cached.plan.status == planner::PlanStatus::kNoPath ? 3 : 4);
   d.from_cache = cached.from_cache;
   try {
-    d.performance = std::make_unique<anim::Performance>(
-        shot.planner.piles, cached.plan.configurations, shot.animation.rhythm);
+    CachedPerformance animated = cached_performance(shot, cached.plan, cache_dir);
+    d.performance = std::move(animated.performance);
+    d.performance_from_cache = animated.from_cache;
   } catch (const std::invalid_argument& e) {
     throw ProductionError(shot.file + ": /lion/rhythm: " + e.what(), 2);
   }
@@ -126,6 +129,9 @@ const shot::Shot& Production::shot() const {
 }
 bool Production::plan_from_cache() const {
   return impl_->from_cache;
+}
+bool Production::performance_from_cache() const {
+  return impl_->performance_from_cache;
 }
 std::size_t Production::steps() const {
   return impl_->performance->steps();

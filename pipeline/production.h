@@ -30,13 +30,14 @@ class ProductionError : public std::runtime_error {
 
 class Production {
  public:
-  // Plans (through the cache in `cache_dir`), animates and binds the characters. Throws
+  // Plans and animates (both through the caches in `cache_dir`) and binds the characters. Throws
   // ProductionError, or shot::ShotError for a bad field found now (a missing asset).
   Production(const shot::Shot& shot, const std::filesystem::path& cache_dir);
   ~Production();
 
   const shot::Shot& shot() const;
   bool plan_from_cache() const;
+  bool performance_from_cache() const;  // the searches' outcome was read back (performance_cache.h)
   std::size_t steps() const;
   double duration() const;  // seconds
 

@@ -225,3 +225,27 @@ TEST(Performance, RejectsBadInput) {
 
 }  // namespace
 }  // namespace liondance::anim
+
+namespace liondance::anim {
+namespace {
+
+// A performance rebuilt from another's search() poses every moment bit for bit the same.
+TEST(Performance, RebuiltFromItsSearchIsBitwiseTheSame) {
+  const auto& c = testing::all_cases()[6];
+  const Performance searched(c.layout.piles, c.plan.configurations);
+  const Performance rebuilt(c.layout.piles, c.plan.configurations, Rhythm{}, searched.search());
+  ASSERT_EQ(rebuilt.duration(), searched.duration());
+  for (double t = 0.0; t <= searched.duration(); t += 0.137) {
+    const DancerPoses a = searched.pose_at(t), b = rebuilt.pose_at(t);
+    for (int d = 0; d < 2; ++d)
+      ASSERT_EQ(0, std::memcmp(a.world[d].data(), b.world[d].data(), sizeof(a.world[d])))
+          << "t " << t;
+  }
+  PerformanceSearch wrong = searched.search();
+  wrong.keys.pop_back();
+  EXPECT_THROW(Performance(c.layout.piles, c.plan.configurations, Rhythm{}, wrong),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace liondance::anim

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 
 #include "render/math.h"
 #include "render/renderer.h"
@@ -140,6 +141,39 @@ TEST(Production, LampsLightANightShot) {
   EXPECT_EQ(with.prototypes[0]->meshes.back().name, "stage/lamp0");
   EXPECT_EQ(mean_beauty(dark.scene(3), dark.settings(3, 2)), 0.0);
   EXPECT_GT(mean_beauty(with, lit.settings(3, 2)), 0.01);
+}
+
+}  // namespace
+}  // namespace liondance::pipeline
+
+namespace liondance::pipeline {
+namespace {
+
+// The cached search rebuilds the same performance bit for bit: every pose of every frame and
+// every mesh vertex of the frame's scene are equal to the searched one's.
+TEST(Production, CachedAnimationIsBitwiseTheSearchedOne) {
+  TempDir dir;
+  const Production searched(tiny_shot(), dir.path);
+  EXPECT_FALSE(searched.performance_from_cache());
+  const Production cached(tiny_shot(), dir.path);
+  EXPECT_TRUE(cached.performance_from_cache());
+  for (int frame : searched.all_frames()) {
+    if (frame % 3 != 0) continue;
+    const render::Scene a = searched.scene(frame), b = cached.scene(frame);
+    ASSERT_EQ(a.meshes.size(), b.meshes.size());
+    for (std::size_t m = 0; m < a.meshes.size(); ++m)
+      for (std::size_t s = 0; s < a.meshes[m].positions.size(); ++s)
+        ASSERT_EQ(0, std::memcmp(a.meshes[m].positions[s].data(), b.meshes[m].positions[s].data(),
+                                 a.meshes[m].positions[s].size() * sizeof(render::Vec3)))
+            << "frame " << frame << " mesh " << a.meshes[m].name;
+    ASSERT_EQ(0, std::memcmp(&a.camera, &b.camera, sizeof a.camera)) << "frame " << frame;
+  }
+  // A cache file that does not parse or does not fit is replaced, not trusted.
+  for (const auto& e : std::filesystem::directory_iterator(dir.path))
+    if (e.path().filename().string().rfind("performance-", 0) == 0)
+      std::ofstream(e.path(), std::ios::trunc) << "liondance-performance junk 1 1\n";
+  EXPECT_FALSE(Production(tiny_shot(), dir.path).performance_from_cache());
+  EXPECT_TRUE(Production(tiny_shot(), dir.path).performance_from_cache());
 }
 
 }  // namespace
