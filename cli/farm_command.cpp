@@ -221,11 +221,8 @@ int run_submit(const SubmitArgs& a) {
 
   std::optional<shot::Shot> shot = load(a.shot);
   if (!shot) return kExitBadInput;
-  if (shot->output.pattern.find('#') == std::string::npos ||
-      fs::path(shot->output.pattern).extension() != ".exr")
-    return bad_input(shot->file + ": /output/pattern must have #### and end in .exr");
   const std::string pattern = farm::absolute_pattern(shot->output.pattern);
-  const fs::path out_dir = farm::output_dir(pattern, shot->file);
+  const fs::path out_dir = pipeline::output_folder(pattern, shot->file);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) return bad_input("cannot create the output folder " + out_dir.string());
@@ -233,7 +230,8 @@ int run_submit(const SubmitArgs& a) {
   // Plan once (cached where every task looks), and check the shot can be produced at all.
   std::unique_ptr<pipeline::Production> production;
   try {
-    production = std::make_unique<pipeline::Production>(*shot, out_dir / ".liondance-cache");
+    production =
+        std::make_unique<pipeline::Production>(*shot, pipeline::cache_folder(pattern, shot->file));
   } catch (const shot::ShotError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -400,8 +398,7 @@ int run_resubmit(const SubmitArgs& a) {
 
   // The plan is cached where the tasks look (again, should the cache have been cleared).
   try {
-    pipeline::cached_plan(shot->planner,
-                          farm::output_dir(state.pattern, state.shot) / ".liondance-cache");
+    pipeline::cached_plan(shot->planner, pipeline::cache_folder(state.pattern, state.shot));
   } catch (const std::exception& e) {
     return bad_input(shot->file + ": " + e.what());
   }

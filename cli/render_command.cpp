@@ -104,10 +104,8 @@ int run_render(const RenderArgs& args) {
     shot.render.seed = std::uint32_t(*seed);
   }
   if (!args.output.empty()) {
-    if (args.output.find('#') == std::string::npos ||
-        std::filesystem::path(args.output).extension() != ".exr")
-      return bad_input("--output must be a pattern with #### ending in .exr, got '" + args.output +
-                       "'");
+    const std::string problem = shot::output_pattern_problem(args.output);
+    if (!problem.empty()) return bad_input("--output: " + problem);
     shot.output.pattern = args.output;
   }
   const std::string frame_text = !args.frames.empty() ? args.frames : shot.output.frames;
@@ -129,16 +127,14 @@ int run_render(const RenderArgs& args) {
   auto compression = render::parse_compression(shot.render.compression);
 
   // Plan (cached beside the frames), animate, bind.
-  const std::filesystem::path first_path =
-      pipeline::expand_pattern(shot.output.pattern, pipeline::shot_name(shot.file), 0);
-  const std::filesystem::path out_dir =
-      first_path.parent_path().empty() ? "." : first_path.parent_path();
+  const std::filesystem::path out_dir = pipeline::output_folder(shot.output.pattern, shot.file);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) return bad_input("cannot create the output folder " + out_dir.string());
   std::unique_ptr<pipeline::Production> production;
   try {
-    production = std::make_unique<pipeline::Production>(shot, out_dir / ".liondance-cache");
+    production = std::make_unique<pipeline::Production>(
+        shot, pipeline::cache_folder(shot.output.pattern, shot.file));
   } catch (const shot::ShotError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -154,7 +150,7 @@ int run_render(const RenderArgs& args) {
 
   const std::filesystem::path log_path =
       !args.log.empty() ? std::filesystem::path(args.log)
-                        : out_dir / (pipeline::shot_name(shot.file) + ".render.jsonl");
+                        : pipeline::render_log_file(shot.output.pattern, shot.file);
   std::ofstream log(log_path, std::ios::app);
   if (!log) return bad_input("cannot open the log " + log_path.string());
   const std::vector<std::string> channels = pipeline::expected_channels(shot.render);

@@ -121,14 +121,13 @@ Manifest read_manifest(const fs::path& file) {
 }
 
 fs::path manifest_path(const FarmState& state) {
-  return output_dir(state.pattern, state.shot) /
+  return pipeline::output_folder(state.pattern, state.shot) /
          (pipeline::shot_name(state.shot) + ".manifest.json");
 }
 
 std::vector<fs::path> render_logs(const FarmState& state) {
   std::vector<fs::path> out;
-  const fs::path plain =
-      output_dir(state.pattern, state.shot) / (pipeline::shot_name(state.shot) + ".render.jsonl");
+  const fs::path plain = pipeline::render_log_file(state.pattern, state.shot);
   if (fs::exists(plain)) out.push_back(plain);
   std::vector<std::pair<fs::file_time_type, fs::path>> tasks;
   std::error_code ec;
@@ -168,13 +167,13 @@ Manifest assemble(const FarmState& state, std::ostream& out) {
   m.channels = pipeline::expected_channels(shot.render);
   std::map<int, std::string> names;
   for (int f : frames)
-    names[f] = frame_file(state.pattern, state.shot, f).filename().string();
+    names[f] = pipeline::frame_file(state.pattern, state.shot, f).filename().string();
   const std::map<int, RenderRecord> records = read_render_logs(render_logs(state), names);
   int bad = 0;
   for (int f : frames) {
     ManifestFrame mf;
     mf.frame = f;
-    mf.file = frame_file(state.pattern, state.shot, f).string();
+    mf.file = pipeline::frame_file(state.pattern, state.shot, f).string();
     const pipeline::FrameCheck c = pipeline::check_frame(mf.file, m.width, m.height, m.channels);
     mf.ok = c.ok;
     mf.problem = c.problem;
@@ -189,7 +188,7 @@ Manifest assemble(const FarmState& state, std::ostream& out) {
   m.complete = bad == 0;
 
   // Previews, movie and contact sheet, from frames that are all there.
-  const fs::path dir = output_dir(state.pattern, state.shot);
+  const fs::path dir = pipeline::output_folder(state.pattern, state.shot);
   const std::string name = pipeline::shot_name(state.shot);
   if (m.complete) {
     const std::string config =

@@ -97,17 +97,8 @@ std::string absolute_pattern(const std::string& pattern) {
   return fs::absolute(fs::path(pattern)).lexically_normal().string();
 }
 
-fs::path output_dir(const std::string& pattern, const std::string& shot_file) {
-  const fs::path first = pipeline::expand_pattern(pattern, pipeline::shot_name(shot_file), 0);
-  return first.parent_path().empty() ? fs::path(".") : first.parent_path();
-}
-
-fs::path frame_file(const std::string& pattern, const std::string& shot_file, int frame) {
-  return pipeline::expand_pattern(pattern, pipeline::shot_name(shot_file), frame);
-}
-
 std::vector<fs::path> farm_dirs_of(const shot::Shot& shot, const std::string& pattern) {
-  const fs::path root = output_dir(pattern, shot.file) / "farm";
+  const fs::path root = pipeline::output_folder(pattern, shot.file) / "farm";
   const std::string prefix = pipeline::shot_name(shot.file) + "-";
   std::vector<std::pair<double, fs::path>> found;
   std::error_code ec;
@@ -130,7 +121,7 @@ std::vector<fs::path> farm_dirs_of(const shot::Shot& shot, const std::string& pa
 }
 
 fs::path new_farm_dir(const shot::Shot& shot, const std::string& pattern) {
-  const fs::path root = output_dir(pattern, shot.file) / "farm";
+  const fs::path root = pipeline::output_folder(pattern, shot.file) / "farm";
   fs::create_directories(root);
   const std::time_t now = std::time(nullptr);
   std::tm tm{};

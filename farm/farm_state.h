@@ -73,11 +73,6 @@ std::filesystem::path new_farm_dir(const shot::Shot& shot, const std::string& pa
 // The shot's output pattern made absolute against the current folder (tasks may start
 // anywhere): "out/<shot>.####.exr" -> "/work/run/out/<shot>.####.exr".
 std::string absolute_pattern(const std::string& pattern);
-// The output folder of a pattern (where the plan cache, previews and movie go).
-std::filesystem::path output_dir(const std::string& pattern, const std::string& shot_file);
-// Frame `frame`'s file under `pattern` for the shot file.
-std::filesystem::path frame_file(const std::string& pattern, const std::string& shot_file,
-                                 int frame);
 
 // Unix time now, in seconds.
 double unix_now();

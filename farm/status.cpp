@@ -14,6 +14,7 @@
 #include "farm/slurm.h"
 #include "pipeline/frame_check.h"
 #include "pipeline/frame_list.h"
+#include "pipeline/production.h"
 
 namespace liondance::farm {
 
@@ -191,7 +192,7 @@ FarmStatus farm_status(const FarmState& state, const shot::Shot& shot) {
   for (int f : pipeline::parse_frame_list(state.frames)) {
     FrameStatus fs_;
     fs_.frame = f;
-    fs_.file = frame_file(state.pattern, state.shot, f);
+    fs_.file = pipeline::frame_file(state.pattern, state.shot, f);
     const pipeline::FrameCheck c =
         pipeline::check_frame(fs_.file, shot.render.width, shot.render.height, channels);
     const auto tasks = frame_tasks.find(f);

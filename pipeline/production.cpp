@@ -282,8 +282,26 @@ std::filesystem::path expand_pattern(const std::string& pattern, const std::stri
   return out;
 }
 
+std::filesystem::path frame_file(const std::string& pattern, const std::string& shot_file,
+                                 int frame) {
+  return expand_pattern(pattern, shot_name(shot_file), frame);
+}
+
+std::filesystem::path output_folder(const std::string& pattern, const std::string& shot_file) {
+  const std::filesystem::path first = frame_file(pattern, shot_file, 0);
+  return first.parent_path().empty() ? std::filesystem::path(".") : first.parent_path();
+}
+
+std::filesystem::path cache_folder(const std::string& pattern, const std::string& shot_file) {
+  return output_folder(pattern, shot_file) / ".liondance-cache";
+}
+
+std::filesystem::path render_log_file(const std::string& pattern, const std::string& shot_file) {
+  return output_folder(pattern, shot_file) / (shot_name(shot_file) + ".render.jsonl");
+}
+
 std::filesystem::path Production::frame_path(int frame) const {
-  return expand_pattern(impl_->shot.output.pattern, shot_name(impl_->shot.file), frame);
+  return frame_file(impl_->shot.output.pattern, impl_->shot.file, frame);
 }
 
 }  // namespace liondance::pipeline

@@ -69,6 +69,15 @@ anim::CastSources cast_sources(const shot::Shot& shot);
 std::filesystem::path expand_pattern(const std::string& pattern, const std::string& shot_name,
                                      int frame);
 
+// Where a shot's outputs go, from its output pattern and shot file (render and the farm must
+// agree on every one of these): frame `frame`'s file; the folder of the frames (for frame 0);
+// the plan and animation caches in it; the render log in it.
+std::filesystem::path frame_file(const std::string& pattern, const std::string& shot_file,
+                                 int frame);
+std::filesystem::path output_folder(const std::string& pattern, const std::string& shot_file);
+std::filesystem::path cache_folder(const std::string& pattern, const std::string& shot_file);
+std::filesystem::path render_log_file(const std::string& pattern, const std::string& shot_file);
+
 // The shot's name: its file name without the extension.
 std::string shot_name(const std::string& shot_file);
 

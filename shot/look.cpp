@@ -201,11 +201,8 @@ class LookReader : public FieldReader {
       if (auto* x = v.find("view")) o.view = string(*x, p + "/view");
     }
     const std::string at = v.kind == Kind::kString ? p : p + "/pattern";
-    if (o.pattern.find('#') == std::string::npos)
-      fail(at, v.line,
-           "the output pattern needs #### for the frame number, got \"" + o.pattern + "\"");
-    if (o.pattern.size() < 4 || o.pattern.substr(o.pattern.size() - 4) != ".exr")
-      fail(at, v.line, "the output pattern must end in .exr, got \"" + o.pattern + "\"");
+    const std::string problem = output_pattern_problem(o.pattern);
+    if (!problem.empty()) fail(at, v.line, problem);
   }
 };
 

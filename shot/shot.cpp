@@ -391,6 +391,14 @@ Shot parse_shot(const std::string& text, const std::string& file) {
   return shot;
 }
 
+std::string output_pattern_problem(const std::string& pattern) {
+  if (pattern.find('#') == std::string::npos)
+    return "the output pattern needs #### for the frame number, got \"" + pattern + "\"";
+  if (pattern.size() < 4 || pattern.substr(pattern.size() - 4) != ".exr")
+    return "the output pattern must end in .exr, got \"" + pattern + "\"";
+  return "";
+}
+
 std::filesystem::path Shot::resolve(const std::string& path) const {
   const std::filesystem::path p(path);
   if (p.is_absolute()) return p;

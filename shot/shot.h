@@ -171,6 +171,10 @@ struct Shot {
   std::filesystem::path resolve(const std::string& path) const;
 };
 
+// What is wrong with an output pattern (no run of '#' for the frame number, not .exr), or ""
+// when it is usable. The shot reader and command-line overrides both ask this.
+std::string output_pattern_problem(const std::string& pattern);
+
 Shot load_shot(const std::filesystem::path& path);                  // throws ShotError
 Shot parse_shot(const std::string& text, const std::string& file);  // file: for messages
 
