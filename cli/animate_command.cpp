@@ -49,13 +49,6 @@ int bad_input(const std::string& message) {
   return kExitBadInput;
 }
 
-// Which shot field a character error belongs to.
-const shot::CharacterInput* character_field(const shot::Shot& shot, const std::string& message) {
-  for (const auto& [role, c] : shot.animation.characters)
-    if (message.find(shot.resolve(c.asset).string()) != std::string::npos) return &c;
-  return nullptr;
-}
-
 std::string table(const anim::QualityReport& q, const anim::ShotStretch& s) {
   std::string out;
   auto row = [&](const std::string& name, const std::string& value) {
@@ -231,19 +224,13 @@ int run_animate(const AnimateArgs& args) {
   }
   std::unique_ptr<anim::Cast> cast;
   try {
-    cast =
-        std::make_unique<anim::Cast>(anim::make_cast(*performance, pipeline::cast_sources(shot)));
+    cast = std::make_unique<anim::Cast>(pipeline::make_shot_cast(shot, *performance));
   } catch (const shot::ShotError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
-  } catch (const std::exception& e) {
-    const shot::CharacterInput* field = character_field(shot, e.what());
-    if (field) {
-      std::cerr << shot::ShotError(shot.file, field->pointer, field->line, e.what()).what() << "\n";
-    } else {
-      std::cerr << "liondance animate: " << shot.file << ": " << e.what() << "\n";
-    }
-    return kExitBadInput;
+  } catch (const pipeline::ProductionError& e) {
+    std::cerr << "liondance animate: " << e.what() << "\n";
+    return e.exit_code;
   }
 
   if (!args.glb.empty()) anim::export_shot_glb(*performance, *cast, args.glb, export_options);

@@ -92,13 +92,7 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
   } catch (const std::invalid_argument& e) {
     throw ProductionError(shot.file + ": /lion/rhythm: " + e.what(), 2);
   }
-  try {
-    d.cast = std::make_unique<anim::Cast>(anim::make_cast(*d.performance, cast_sources(shot)));
-  } catch (const shot::ShotError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ProductionError(shot.file + ": " + e.what(), 2);
-  }
+  d.cast = std::make_unique<anim::Cast>(make_shot_cast(shot, *d.performance));
   const std::string config =
       shot.output.colour_config.empty() ? "" : shot.resolve(shot.output.colour_config).string();
   try {
@@ -242,6 +236,9 @@ render::RenderSettings Production::settings(int frame, int threads) const {
   return s;
 }
 
+namespace {
+
+// The shot's character sources; a missing asset file is a ShotError naming its field.
 anim::CastSources cast_sources(const shot::Shot& shot) {
   anim::CastSources sources;
   const auto& chars = shot.animation.characters;
@@ -259,6 +256,21 @@ anim::CastSources cast_sources(const shot::Shot& shot) {
   sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
   sources.costume = source("costume");
   return sources;
+}
+
+}  // namespace
+
+anim::Cast make_shot_cast(const shot::Shot& shot, const anim::Performance& performance) {
+  const anim::CastSources sources = cast_sources(shot);
+  try {
+    return anim::make_cast(performance, sources);
+  } catch (const std::exception& e) {
+    // The error names the asset's file: blame the field that gave it.
+    for (const auto& [role, c] : shot.animation.characters)
+      if (std::string(e.what()).find(shot.resolve(c.asset).string()) != std::string::npos)
+        throw shot::ShotError(shot.file, c.pointer, c.line, e.what());
+    throw ProductionError(shot.file + ": " + e.what(), 2);
+  }
 }
 
 std::string shot_name(const std::string& shot_file) {

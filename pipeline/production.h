@@ -61,9 +61,10 @@ class Production {
   std::unique_ptr<Impl> impl_;
 };
 
-// The shot's characters (lion.characters); nullopt members are generated. A missing asset
-// file is a shot::ShotError naming its field.
-anim::CastSources cast_sources(const shot::Shot& shot);
+// The shot's characters (lion.characters, else the generated ones) bound to `performance`. A
+// missing or unusable asset is a shot::ShotError naming the lion.characters field that gave it
+// (ProductionError, exit 2, when the message names no asset of the shot).
+anim::Cast make_shot_cast(const shot::Shot& shot, const anim::Performance& performance);
 
 // "renders/<shot>.####.exr" for shot "a/b/default.json", frame 7: "renders/default.0007.exr".
 std::filesystem::path expand_pattern(const std::string& pattern, const std::string& shot_name,

@@ -147,9 +147,16 @@ TEST(RenderCli, BadShotFieldsAndFrameListsExit2NamingTheField) {
       {R"({"layout": {"kind": "grid"},
   "render": {"aovs": ["albedo", "crypto"]}})",
        "bad.json:2: /render/aovs/1: unknown AOV \"crypto\""},
+      {R"({"layout": {"kind": "grid"},
+  "lion": {"characters": {"costume": "missing.glb"}}})",
+       "bad.json:2: /lion/characters/costume: character asset not found"},
+      {R"({"layout": {"kind": "grid"},
+  "lion": {"characters": {"costume": "junk.glb"}}})",
+       "bad.json:2: /lion/characters/costume: "},
       {R"({"layout": {"kind": "grid"}, "frames": "1-3,2"})",
        "bad.json:1: /frames: frame list \"1-3,2\": item \"2\": frame 2 is already"},
   };
+  write_file(dir / "junk.glb", "not a glTF file");
   for (const Case& c : cases) {
     write_file(dir / "bad.json", c.text);
     const Result r = run(dir.path(), {"render", "bad.json"});
