@@ -18,6 +18,7 @@
 
 #include "cli/commands.h"
 #include "cli/number_arg.h"
+#include "core/fnv.h"
 #include "render/colour.h"
 #include "render/environment_map.h"
 #include "render/exr_output.h"
@@ -68,14 +69,11 @@ std::optional<int> parse_int(const std::string& text, int low, int high) {
 // FNV-1a of the scene file, so an EXR says which bytes made it.
 std::string file_hash(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) {
-    h ^= static_cast<unsigned char>(*it);
-    h *= 1099511628211ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  Fnv1a h;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+    h.add(buffer, std::size_t(in.gcount()));
+  return h.hex();
 }
 
 int run_render_gltf(const RenderGltfArgs& args) {

@@ -3,7 +3,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <cstring>
+
+#include "core/fnv.h"
 
 namespace liondance::pipeline {
 
@@ -33,7 +34,7 @@ FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
     out.problem = "unreadable: " + OIIO::geterror();
     return out;
   }
-  std::uint64_t h = 1469598103934665603ull;
+  Fnv1a h;  // over every channel's float bits, part after part
   for (int part = 0; in->seek_subimage(part, 0); ++part) {
     const OIIO::ImageSpec& spec = in->spec();
     if (part == 0 && (spec.width != width || spec.height != height)) {
@@ -46,14 +47,7 @@ FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
       out.problem = "truncated or corrupt: " + in->geterror();
       return out;
     }
-    for (float f : pixels) {
-      std::uint32_t bits;
-      std::memcpy(&bits, &f, 4);
-      for (int b = 0; b < 4; ++b) {
-        h ^= (bits >> (8 * b)) & 0xff;
-        h *= 1099511628211ull;
-      }
-    }
+    h.add(pixels.data(), pixels.size() * sizeof(float));
   }
   // Channel names over every part.
   std::vector<std::string> names;
@@ -66,7 +60,7 @@ FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
       return out;
     }
   out.ok = true;
-  out.pixel_hash = h;
+  out.pixel_hash = h.value();
   return out;
 }
 

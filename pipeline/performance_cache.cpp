@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/fnv.h"
 #include "pipeline/plan_cache.h"
 
 namespace liondance::pipeline {
@@ -38,14 +39,9 @@ std::string performance_key(const shot::Shot& shot) {
   if (stat("/proc/self/exe", &st) == 0)
     text += " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
             std::to_string(st.st_mtim.tv_nsec);
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
+  Fnv1a h;
+  h.add(text);
+  return h.hex();
 }
 
 void write_key(std::ostringstream& out, const anim::KeyPosture& k) {

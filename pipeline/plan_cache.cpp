@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/fnv.h"
 
 namespace liondance::pipeline {
 
@@ -42,15 +43,9 @@ bool read_cache(const std::filesystem::path& file, const std::string& key,
 }  // namespace
 
 std::string plan_key(const shot::PlannerInput& input) {
-  const std::string text = shot::planner_input_json(input) + kPlannerRevision;
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  Fnv1a h;
+  h.add(shot::planner_input_json(input) + kPlannerRevision);
+  return h.hex();
 }
 
 CachedPlan cached_plan(const shot::PlannerInput& input, const std::filesystem::path& dir) {

@@ -17,6 +17,7 @@
 #include <system_error>
 #include <vector>
 
+#include "core/fnv.h"
 #include "render/output_file.h"
 
 namespace liondance::render {
@@ -36,21 +37,6 @@ struct OiioTextures::Impl {
 };
 
 namespace {
-
-// FNV-1a, 64 bits: a stable key for the cache (std::hash may differ between builds).
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(std::span<const unsigned char> bytes) {
-    for (unsigned char b : bytes) {
-      h ^= b;
-      h *= 1099511628211ull;
-    }
-  }
-  void add(const std::string& s) {
-    add(std::span(reinterpret_cast<const unsigned char*>(s.data()), s.size()));
-    add(std::span<const unsigned char>(reinterpret_cast<const unsigned char*>("\0"), 1));
-  }
-};
 
 OIIO::TextureOpt::Wrap to_oiio(TextureWrap w) {
   switch (w) {
@@ -166,14 +152,13 @@ std::shared_ptr<const TextureSampler> OiioTextures::load_memory(
   }
 
   // The cache entry: a key over the bytes and the conversion
-  Fnv key;
-  key.add(bytes);
-  key.add(from);
-  key.add(to);
-  key.add(from.empty() ? std::string() : config.source());
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(key.h));
-  fs::path cached = impl_->cache / (std::string(hex) + ".exr");
+  Fnv1a key;
+  key.add(bytes.data(), bytes.size());
+  for (const std::string& part : {from, to, from.empty() ? std::string() : config.source()}) {
+    key.add(part);
+    key.add("\0", 1);  // so that ("ab", "c") and ("a", "bc") differ
+  }
+  fs::path cached = impl_->cache / (key.hex() + ".exr");
 
   {
     std::lock_guard<std::mutex> lock(impl_->build_mutex);
