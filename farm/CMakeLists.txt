@@ -7,7 +7,6 @@ add_library(liondance_farm
   farm_state.cpp
   job_script.cpp
   local_engine.cpp
-  process.cpp
   shell.cpp
   submit.cpp
   slurm.cpp

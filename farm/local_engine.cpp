@@ -7,7 +7,7 @@
 #include <cstring>
 #include <map>
 
-#include "farm/process.h"
+#include "core/process.h"
 
 namespace liondance::farm {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "core/process.h"
 #include "farm/farm_state.h"
-#include "farm/process.h"
 
 namespace liondance::farm {
 

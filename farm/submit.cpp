@@ -8,8 +8,8 @@
 #include <thread>
 
 #include "core/atomic_file.h"
+#include "core/process.h"
 #include "farm/job_script.h"
-#include "farm/process.h"
 #include "farm/slurm.h"
 
 namespace liondance::farm {

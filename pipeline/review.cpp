@@ -2,17 +2,13 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
-extern char** environ;
+#include "core/process.h"
 
 namespace liondance::pipeline {
 
@@ -36,26 +32,6 @@ std::filesystem::path preview_path(const std::filesystem::path& frame) {
   return p;
 }
 
-int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log) {
-  std::vector<char*> args;
-  for (const std::string& a : argv)
-    args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return 127;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 std::string write_preview_movie(const std::vector<std::filesystem::path>& previews, double fps,
                                 const std::filesystem::path& movie) {
   if (previews.empty()) return "no frames";
@@ -72,20 +48,19 @@ std::string write_preview_movie(const std::vector<std::filesystem::path>& previe
   const std::filesystem::path tmp = work / ("out" + movie.extension().string());
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
-  const int status =
-      run_program({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i",
+  const Captured ffmpeg =
+      run_capture({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-i",
                    (work / "%06d.png").string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v",
-                   "libx264", "-pix_fmt", "yuv420p", "-crf", "18", tmp.string()},
-                  work / "ffmpeg.log");
+                   "libx264", "-pix_fmt", "yuv420p", "-crf", "18", tmp.string()});
   std::string problem;
-  if (status == 127) {
+  if (ffmpeg.status == 127) {
     problem = "ffmpeg not found (install Debian's ffmpeg)";
-  } else if (status != 0) {
-    std::ifstream log(work / "ffmpeg.log");
+  } else if (ffmpeg.status != 0) {
+    std::istringstream err(ffmpeg.err);
     std::string line, last;
-    while (std::getline(log, line))
+    while (std::getline(err, line))
       if (!line.empty()) last = line;
-    problem = "ffmpeg exited with " + std::to_string(status) + ": " + last;
+    problem = "ffmpeg exited with " + std::to_string(ffmpeg.status) + ": " + last;
   } else {
     std::filesystem::rename(tmp, movie, ec);
     if (ec) problem = "cannot rename the movie to " + movie.string() + ": " + ec.message();

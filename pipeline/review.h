@@ -29,8 +29,4 @@ void write_review_sheet(const std::vector<std::filesystem::path>& previews,
                         const std::vector<int>& frames, const std::filesystem::path& sheet,
                         int max_cells = 12);
 
-// Runs argv[0] (found on PATH) with the arguments as given (no shell, so no quoting
-// issues); returns its exit status (127 when it cannot be started). Output goes to `log`.
-int run_program(const std::vector<std::string>& argv, const std::filesystem::path& log);
-
 }  // namespace liondance::pipeline

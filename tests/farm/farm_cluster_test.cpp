@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "farm/process.h"
+#include "core/process.h"
 #include "pipeline/frame_check.h"
 #include "tests/cli/cli_runner.h"
 
@@ -50,8 +50,8 @@ class FarmCluster : public ::testing::Test {
     fs::create_directories(dir);
     lock_fd_ = open((dir + "/test-users.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock_fd_ >= 0) flock(lock_fd_, LOCK_SH);
-    was_up_ = farm::run_capture({"bash", script().string(), "status"}).status == 0;
-    const farm::Captured up = farm::run_capture({"bash", script().string(), "up"});
+    was_up_ = run_capture({"bash", script().string(), "status"}).status == 0;
+    const Captured up = run_capture({"bash", script().string(), "up"});
     up_ = up.status == 0;
     up_message_ = up.out + up.err;
     // The job index goes to a folder of the test's own.
@@ -62,7 +62,7 @@ class FarmCluster : public ::testing::Test {
     if (lock_fd_ >= 0) {
       flock(lock_fd_, LOCK_UN);
       if (up_ && !was_up_ && flock(lock_fd_, LOCK_EX | LOCK_NB) == 0)
-        farm::run_capture({"bash", script().string(), "down"});
+        run_capture({"bash", script().string(), "down"});
       close(lock_fd_);
     }
     state_home_.reset();
@@ -129,7 +129,7 @@ TEST_F(FarmCluster, SubmitCancelResubmitAndVerify) {
   ASSERT_TRUE(wait_until(60, [&] { return read_file(log1).find("rendered") != std::string::npos; }))
       << "task 1 rendered nothing:\n"
       << read_file(farm_dir / "logs" / (job + "_1.log"));
-  ASSERT_EQ(farm::run_capture({"scancel", job + "_1"}).status, 0);
+  ASSERT_EQ(run_capture({"scancel", job + "_1"}).status, 0);
 
   // The array ends (tasks 0 and 2 complete); the assemble job dies with its dependency.
   nlohmann::json st;

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "farm/process.h"
+#include "core/process.h"
 #include "farm/shell.h"
 #include "pipeline/frame_check.h"
 #include "tests/cli/cli_runner.h"
@@ -134,7 +134,7 @@ TEST(FarmLocal, ADryRunWritesTheScriptsAndPrintsTheSbatchCommands) {
   const fs::path dir = fs::directory_iterator(ws.work / "out" / "farm")->path();
   for (const char* script : {"render-1.sbatch", "assemble.sbatch", "submit-1.sh"}) {
     ASSERT_TRUE(fs::exists(dir / script)) << script;
-    EXPECT_EQ(farm::run_capture({"bash", "-n", (dir / script).string()}).status, 0) << script;
+    EXPECT_EQ(run_capture({"bash", "-n", (dir / script).string()}).status, 0) << script;
   }
   const std::string script = read_file(dir / "render-1.sbatch");
   EXPECT_TRUE(contains(script, "0) frames='1-8' ;;"));

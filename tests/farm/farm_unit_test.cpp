@@ -7,11 +7,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/process.h"
 #include "farm/assemble.h"
 #include "farm/chunks.h"
 #include "farm/farm_state.h"
 #include "farm/job_script.h"
-#include "farm/process.h"
 #include "farm/shell.h"
 #include "farm/slurm.h"
 #include "farm/submit.h"

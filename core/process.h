@@ -1,6 +1,7 @@
 #pragma once
 // Child processes without a shell (posix_spawnp: the arguments arrive exactly as given):
-// run-and-capture for sbatch, scontrol and scancel, and start-then-wait for the local engine.
+// run-and-capture (sbatch, scontrol, scancel, ffmpeg for the preview movie), and
+// start-then-wait for the farm's local engine.
 
 #include <sys/types.h>
 
@@ -9,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace liondance::farm {
+namespace liondance {
 
 struct Captured {
   int status = 127;  // exit status; 127 when it could not be started, 128 + N for signal N
@@ -32,4 +33,4 @@ std::pair<pid_t, int> wait_any();
 // True when `program` is found on PATH (or is a path to an executable file).
 bool on_path(const std::string& program);
 
-}  // namespace liondance::farm
+}  // namespace liondance

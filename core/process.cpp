@@ -1,4 +1,4 @@
-#include "farm/process.h"
+#include "core/process.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -12,7 +12,7 @@
 
 extern char** environ;
 
-namespace liondance::farm {
+namespace liondance {
 
 namespace {
 
@@ -148,4 +148,4 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-}  // namespace liondance::farm
+}  // namespace liondance
