@@ -16,5 +16,5 @@ target_compile_definitions(liondance PRIVATE LIONDANCE_VERSION="${PROJECT_VERSIO
 target_link_libraries(liondance PRIVATE
   liondance::shot liondance::pipeline liondance::farm liondance::planner liondance::anim liondance::render
   liondance::compare CLI11::CLI11
-  nlohmann_json::nlohmann_json fmt::fmt OpenImageIO::OpenImageIO)
+  nlohmann_json::nlohmann_json fmt::fmt)
 liondance_target_defaults(liondance)

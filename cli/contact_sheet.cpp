@@ -1,14 +1,14 @@
 #include "cli/contact_sheet.h"
 
-// fmt before OpenImageIO (shared/notes/toolchain.md, gotcha 4).
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "core/atomic_file.h"
+#include "core/image_io.h"
 
 namespace liondance::cli {
 
@@ -162,25 +162,30 @@ void write_contact_sheet(const std::filesystem::path& path, const std::vector<Sh
     }
   }
 
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::FLOAT);
-  OIIO::ImageBuf image(spec);
-  image.set_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
-                   r.rgb().data());
+  image_io::Raster image;
+  image.width = width;
+  image.height = height;
+  image.channels = {"R", "G", "B"};
+  image.pixels = r.rgb();
   // Labels, when a font is found (without one the sheet just has no labels).
+  image_io::Codec& codec = image_io::codec();
   const float white[3] = {0.95f, 0.95f, 0.95f};
   std::string font;
   for (const char* candidate :
        {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf"})
     if (std::filesystem::exists(candidate)) font = candidate;
-  if (!options.title.empty())
-    OIIO::ImageBufAlgo::render_text(image, gap, 26, options.title, 22, font, white);
+  if (!options.title.empty()) codec.draw_text(image, gap, 26, options.title, 22, font, white);
   for (std::size_t f = 0; f < frames.size(); ++f)
-    OIIO::ImageBufAlgo::render_text(image, gap + int(f) * (cw + gap) + 4, title_h + 20,
-                                    frames[f].label, 18, font, white);
-  (void)image.geterror();  // a missing font only loses the labels
-  if (!image.write(path.string(), OIIO::TypeDesc::UINT8))
-    throw std::runtime_error(path.string() +
-                             ": cannot write the contact sheet: " + image.geterror());
+    codec.draw_text(image, gap + int(f) * (cw + gap) + 4, title_h + 20, frames[f].label, 18, font,
+                    white);
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = codec.encode(path.string(), image, image_io::Depth::kUInt8, {});
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": cannot write the contact sheet: " + e.what());
+  }
+  write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace liondance::cli

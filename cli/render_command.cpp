@@ -19,6 +19,7 @@
 
 #include "cli/commands.h"
 #include "cli/number_arg.h"
+#include "core/image_io.h"
 #include "pipeline/frame_check.h"
 #include "pipeline/frame_list.h"
 #include "pipeline/plan_cache.h"
@@ -147,6 +148,15 @@ int run_render(const RenderArgs& args) {
   const render::ColourConfig& colour = prod.colour();
   const render::PreviewView view{shot.output.display, shot.output.view};
   const bool previews = !args.no_preview && (args.preview || frames.size() > 1);
+  if (previews) {
+    // Previews are PNGs (OpenImageIO, a plugin): fail before rendering, not after the first frame.
+    try {
+      image_io::codec();
+    } catch (const image_io::PluginError& e) {
+      std::cerr << "liondance render: " << e.what() << "\n(or render with --no-preview)\n";
+      return kExitFailure;
+    }
+  }
 
   const std::filesystem::path log_path =
       !args.log.empty() ? std::filesystem::path(args.log)

@@ -12,5 +12,5 @@ add_library(liondance::compare ALIAS liondance_compare)
 target_include_directories(liondance_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(liondance_compare
   PUBLIC liondance::core
-  PRIVATE OpenImageIO::OpenImageIO)
+)
 liondance_target_defaults(liondance_compare)

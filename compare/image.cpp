@@ -1,14 +1,12 @@
 #include "compare/image.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string_view>
 
 #include "core/atomic_file.h"
+#include "core/image_io.h"
 
 namespace liondance::compare {
 
@@ -24,24 +22,21 @@ Image read_image(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     throw ReadError("cannot read " + path.string() + ": no such file");
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
-  if (!in) throw ReadError("cannot read " + path.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.deep || spec.depth > 1)
-    throw ReadError("cannot read " + path.string() + ": deep and volume images are not supported");
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw ReadError("cannot read " + path.string() + ": empty image");
-
+  image_io::Raster r;
+  try {
+    r = image_io::codec().read(path, -1);
+  } catch (const image_io::PluginError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ReadError("cannot read " + path.string() + ": " + e.what());
+  }
   Image image;
-  image.width = spec.width;
-  image.height = spec.height;
-  for (int c = 0; c < spec.nchannels; ++c)
-    image.channels.push_back(spec.channel_name(c));
-  image.display_referred = !spec.format.is_floating_point();
-  image.colour_space = spec.get_string_attribute("oiio:ColorSpace");
-  image.pixels.resize(image.pixel_count() * std::size_t(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
-    throw ReadError("cannot read " + path.string() + ": " + in->geterror());
+  image.width = r.width;
+  image.height = r.height;
+  image.channels = std::move(r.channels);
+  image.display_referred = !r.floating;
+  image.colour_space = std::move(r.colour_space);
+  image.pixels = std::move(r.pixels);
   return image;
 }
 
@@ -130,16 +125,16 @@ namespace {
 
 // Encodes in memory through OpenImageIO, then writes the bytes with write_file_atomically, so
 // a reader never sees a half-written image.
-void write_encoded(const fs::path& path, const OIIO::ImageSpec& spec, const float* pixels) {
-  OIIO::Filesystem::IOVecOutput memory;
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path.string(), &memory);
-  if (!out || !out->supports("ioproxy"))
-    throw std::runtime_error("cannot write " + path.string() +
-                             ": no image format for that extension");
-  if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) ||
-      !out->close())
-    throw std::runtime_error("cannot write " + path.string() + ": " + out->geterror());
-  const std::vector<unsigned char>& bytes = memory.buffer();
+void write_encoded(const fs::path& path, image_io::Raster raster, image_io::Depth depth) {
+  std::vector<unsigned char> bytes;
+  try {
+    bytes =
+        image_io::codec().encode(path.string(), raster, depth, {{"Software", "liondance compare"}});
+  } catch (const image_io::PluginError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
+  }
   write_file_atomically(
       path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
@@ -147,16 +142,26 @@ void write_encoded(const fs::path& path, const OIIO::ImageSpec& spec, const floa
 }  // namespace
 
 void write_8bit(const fs::path& path, int width, int height, int channels, const float* pixels) {
-  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-  spec.attribute("Software", "liondance compare");
-  write_encoded(path, spec, pixels);
+  image_io::Raster r;
+  r.width = width;
+  r.height = height;
+  static const std::vector<std::string> kNames[] = {
+      {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+  if (channels < 1 || channels > 4)
+    throw std::invalid_argument("cannot write " + path.string() + ": 1 to 4 channels");
+  r.channels = kNames[channels - 1];
+  r.pixels.assign(pixels,
+                  pixels + std::size_t(width) * std::size_t(height) * std::size_t(channels));
+  write_encoded(path, std::move(r), image_io::Depth::kUInt8);
 }
 
 void write_exr(const fs::path& path, const Image& image) {
-  OIIO::ImageSpec spec(image.width, image.height, image.channel_count(), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = image.channels;
-  spec.attribute("Software", "liondance compare");
-  write_encoded(path, spec, image.pixels.data());
+  image_io::Raster r;
+  r.width = image.width;
+  r.height = image.height;
+  r.channels = image.channels;
+  r.pixels = image.pixels;
+  write_encoded(path, std::move(r), image_io::Depth::kFloat);
 }
 
 }  // namespace liondance::compare

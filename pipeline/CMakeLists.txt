@@ -13,5 +13,5 @@ add_library(liondance::pipeline ALIAS liondance_pipeline)
 target_include_directories(liondance_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(liondance_pipeline
   PUBLIC liondance::shot liondance::anim liondance::render liondance::planner liondance::core
-  PRIVATE OpenImageIO::OpenImageIO)
+  PRIVATE OpenEXR::OpenEXR)
 liondance_target_defaults(liondance_pipeline)

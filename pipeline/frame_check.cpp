@@ -1,8 +1,13 @@
 #include "pipeline/frame_check.h"
 
-#include <OpenImageIO/imageio.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputPart.h>
+#include <OpenEXR/ImfMultiPartInputFile.h>
 
 #include <algorithm>
+#include <memory>
 
 #include "core/fnv.h"
 
@@ -29,31 +34,47 @@ FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
     out.problem = "missing";
     return out;
   }
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    out.problem = "unreadable: " + OIIO::geterror();
+  std::unique_ptr<Imf::MultiPartInputFile> file;
+  try {
+    file = std::make_unique<Imf::MultiPartInputFile>(path.c_str());
+  } catch (const std::exception& e) {
+    out.problem = std::string("unreadable: ") + e.what();
     return out;
   }
-  Fnv1a h;  // over every channel's float bits, part after part
-  for (int part = 0; in->seek_subimage(part, 0); ++part) {
-    const OIIO::ImageSpec& spec = in->spec();
-    if (part == 0 && (spec.width != width || spec.height != height)) {
-      out.problem = std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", expected " +
-                    std::to_string(width) + "x" + std::to_string(height);
-      return out;
-    }
-    std::vector<float> pixels(std::size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(part, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-      out.problem = "truncated or corrupt: " + in->geterror();
-      return out;
-    }
-    h.add(pixels.data(), pixels.size() * sizeof(float));
-  }
-  // Channel names over every part.
+  Fnv1a h;  // over every channel's float bits, interleaved, part after part
   std::vector<std::string> names;
-  for (int part = 0; in->seek_subimage(part, 0); ++part)
-    for (const std::string& n : in->spec().channelnames)
-      names.push_back(n);
+  try {
+    for (int part = 0; part < file->parts(); ++part) {
+      const Imf::Header& header = file->header(part);
+      const Imath::Box2i window = header.dataWindow();
+      const int w = window.max.x - window.min.x + 1, hgt = window.max.y - window.min.y + 1;
+      if (part == 0 && (w != width || hgt != height)) {
+        out.problem = std::to_string(w) + "x" + std::to_string(hgt) + ", expected " +
+                      std::to_string(width) + "x" + std::to_string(height);
+        return out;
+      }
+      std::vector<std::string> part_names;
+      for (auto c = header.channels().begin(); c != header.channels().end(); ++c)
+        part_names.push_back(c.name());
+      const std::size_t nc = part_names.size(), xs = nc * sizeof(float), ys = xs * std::size_t(w);
+      std::vector<float> pixels(std::size_t(w) * std::size_t(hgt) * nc);
+      Imf::FrameBuffer buffer;
+      // OpenEXR addresses a slice by the pixel (0, 0): offset back from the window's corner.
+      char* origin = reinterpret_cast<char*>(pixels.data()) -
+                     std::ptrdiff_t(window.min.x) * std::ptrdiff_t(xs) -
+                     std::ptrdiff_t(window.min.y) * std::ptrdiff_t(ys);
+      for (std::size_t c = 0; c < nc; ++c)
+        buffer.insert(part_names[c], Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), xs, ys));
+      Imf::InputPart in(*file, part);
+      in.setFrameBuffer(buffer);
+      in.readPixels(window.min.y, window.max.y);
+      h.add(pixels.data(), pixels.size() * sizeof(float));
+      names.insert(names.end(), part_names.begin(), part_names.end());
+    }
+  } catch (const std::exception& e) {
+    out.problem = std::string("truncated or corrupt: ") + e.what();
+    return out;
+  }
   for (const std::string& c : channels)
     if (std::find(names.begin(), names.end(), c) == names.end()) {
       out.problem = "channel " + c + " missing";

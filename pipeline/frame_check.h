@@ -1,6 +1,7 @@
 #pragma once
 // Is a frame on disk complete? Used by --resume and by the farm's assemble step: a frame
-// counts only when OpenImageIO reads every pixel of every channel back at the expected size.
+// counts only when OpenEXR reads every pixel of every channel back at the expected size (read
+// with OpenEXR itself, so that resuming never loads OpenImageIO: core/image_io.h).
 
 #include <cstdint>
 #include <filesystem>

@@ -1,29 +1,32 @@
 #include "pipeline/review.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.h"
+#include "core/image_io.h"
 #include "core/process.h"
 
 namespace liondance::pipeline {
 
 void preview_from_frame(const std::filesystem::path& exr, const std::filesystem::path& png,
                         const render::ColourConfig& colour, const render::PreviewView& view) {
-  OIIO::ImageBuf img(exr.string());
-  if (!img.read(0, 0, 0, 4, true, OIIO::TypeDesc::FLOAT))
-    throw std::runtime_error(exr.string() + ": " + img.geterror());
-  const OIIO::ImageSpec& spec = img.spec();
-  std::vector<float> px(std::size_t(spec.width) * spec.height * 4);
-  img.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 4), OIIO::TypeDesc::FLOAT,
-                 px.data());
+  image_io::Raster frame;
+  try {
+    frame = image_io::codec().read(exr, 4);  // R, G, B, A come first
+  } catch (const image_io::PluginError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(exr.string() + ": " + e.what());
+  }
+  if (frame.channel_count() != 4)
+    throw std::runtime_error(exr.string() + ": RGBA expected, " +
+                             std::to_string(frame.channel_count()) + " channels found");
   std::filesystem::create_directories(png.parent_path());
-  render::write_preview(png, spec.width, spec.height, 4, px.data(), colour, colour.working_space(),
-                        view);
+  render::write_preview(png, frame.width, frame.height, 4, frame.pixels.data(), colour,
+                        colour.working_space(), view);
 }
 
 std::filesystem::path preview_path(const std::filesystem::path& frame) {
@@ -79,39 +82,45 @@ void write_review_sheet(const std::vector<std::filesystem::path>& previews,
     pick.push_back(n == 1 ? 0
                           : std::size_t(std::lround(double(i) * (previews.size() - 1) / (n - 1))));
   constexpr int kColumns = 4, kCellWidth = 320, kGap = 6, kLabel = 22;
-  OIIO::ImageBuf first(previews[pick[0]].string());
-  if (!first.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    throw std::runtime_error(previews[pick[0]].string() + ": " + first.geterror());
-  const int cell_h =
-      std::max(1, int(std::lround(double(kCellWidth) * first.spec().height / first.spec().width)));
+  image_io::Codec& codec = image_io::codec();
+  auto read = [&](const std::filesystem::path& p) {
+    try {
+      return codec.read(p, 3);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(p.string() + ": " + e.what());
+    }
+  };
+  const image_io::Raster first = read(previews[pick[0]]);
+  const int cell_h = std::max(1, int(std::lround(double(kCellWidth) * first.height / first.width)));
   const int cols = std::min(kColumns, n), rows = (n + kColumns - 1) / kColumns;
-  OIIO::ImageSpec spec(cols * (kCellWidth + kGap) + kGap, rows * (cell_h + kLabel + kGap) + kGap, 3,
-                       OIIO::TypeDesc::FLOAT);
-  OIIO::ImageBuf out(spec);
-  const float background[3] = {0.08f, 0.08f, 0.08f};
-  OIIO::ImageBufAlgo::fill(out, background);
+  image_io::Raster out;
+  out.width = cols * (kCellWidth + kGap) + kGap;
+  out.height = rows * (cell_h + kLabel + kGap) + kGap;
+  out.channels = {"R", "G", "B"};
+  out.pixels.assign(std::size_t(out.width) * std::size_t(out.height) * 3, 0.08f);  // background
   for (int i = 0; i < n; ++i) {
-    OIIO::ImageBuf img(previews[pick[i]].string());
-    if (!img.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-      throw std::runtime_error(previews[pick[i]].string() + ": " + img.geterror());
-    OIIO::ImageBuf small =
-        OIIO::ImageBufAlgo::resize(img, "", 0.0f, OIIO::ROI(0, kCellWidth, 0, cell_h, 0, 1, 0, 3));
+    image_io::Raster img = read(previews[pick[i]]);
+    if (img.channel_count() != 3)
+      throw std::runtime_error(previews[pick[i]].string() + ": not RGB");
+    const image_io::Raster small = codec.resize(img, kCellWidth, cell_h);
     const int x = kGap + (i % kColumns) * (kCellWidth + kGap);
     const int y = kGap + (i / kColumns) * (cell_h + kLabel + kGap);
-    OIIO::ImageBufAlgo::paste(out, x, y + kLabel, 0, 0, small);
+    for (int row = 0; row < cell_h; ++row)
+      std::copy_n(small.pixels.begin() + std::ptrdiff_t(row) * kCellWidth * 3, kCellWidth * 3,
+                  out.pixels.begin() + (std::ptrdiff_t(y + kLabel + row) * out.width + x) * 3);
     const float white[3] = {0.9f, 0.9f, 0.9f};
     // Labels need a font; without one the sheet is still written.
-    OIIO::ImageBufAlgo::render_text(out, x + 2, y + kLabel - 5,
-                                    "frame " + std::to_string(frames[pick[i]]), 16, "DejaVuSans",
-                                    white);
+    codec.draw_text(out, x + 2, y + kLabel - 5, "frame " + std::to_string(frames[pick[i]]), 16,
+                    "DejaVuSans", white);
   }
-  std::filesystem::path tmp = sheet;
-  tmp += ".tmp.png";
-  if (!out.write(tmp.string(), OIIO::TypeDesc::UINT8))
-    throw std::runtime_error(sheet.string() + ": " + out.geterror());
-  std::error_code ec;
-  std::filesystem::rename(tmp, sheet, ec);
-  if (ec) throw std::runtime_error(sheet.string() + ": " + ec.message());
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = codec.encode(sheet.string(), out, image_io::Depth::kUInt8, {});
+  } catch (const std::exception& e) {
+    throw std::runtime_error(sheet.string() + ": " + e.what());
+  }
+  write_file_atomically(
+      sheet, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace liondance::pipeline

@@ -30,7 +30,7 @@ add_library(liondance::render ALIAS liondance_render)
 target_include_directories(liondance_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(liondance_render
   PUBLIC liondance::core
-  PRIVATE embree OpenEXR::OpenEXR OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO TBB::tbb)
+  PRIVATE embree OpenEXR::OpenEXR OpenColorIO::OpenColorIO TBB::tbb)
 liondance_target_defaults(liondance_render)
 
 # The project's OCIO config: found beside an installed executable (share/liondance/ocio), else

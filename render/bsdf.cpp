@@ -1,8 +1,12 @@
 #include "render/bsdf.h"
 
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
 #include <array>
 #include <cmath>
 
+#include "render/flush_denormals.h"
 #include "render/sampler.h"
 
 namespace liondance::render {
@@ -50,10 +54,24 @@ Vec2 quadrature_point(int k) {
           sobol::to_unit_float(sobol::sample(uint32_t(k), 1))};
 }
 
+template <class Row>
+void parallel_rows(const Row& row) {
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_for(0, kTableSize, [&](int j) {
+      ScopedFlushDenormals ftz;  // as in a render tile, whichever thread computes the row
+      row(j);
+    });
+  });
+}
+
 struct GgxTables {
   Table2D<kTableSize> e1, e2;  // integral of D G2 / (4 mu_o mu_i) mu_i, weighted by 1 and (1-vh)^5
   GgxTables() {
-    for (int j = 0; j < kTableSize; ++j) {
+    // Rows in parallel (a farm task's first frame waits for these); each entry's sum runs in
+    // a fixed order, so the tables are the same whatever the thread count. Isolated: this runs
+    // inside a static's initialisation, and a thread waiting here must not pick up other work
+    // that asks for the tables again.
+    parallel_rows([&](int j) {
       const float r = float(j) / float(kTableSize - 1);
       const float alpha = std::max(r * r, kMinAlpha);
       for (int i = 0; i < kTableSize; ++i) {
@@ -72,14 +90,14 @@ struct GgxTables {
         e1.at(i, j) = float(s1 / kTableSamples);
         e2.at(i, j) = float(s2 / kTableSamples);
       }
-    }
+    });
   }
 };
 
 struct SheenTable {
   Table2D<kTableSize> e;  // integral of D V mu_i over the hemisphere
   SheenTable() {
-    for (int j = 0; j < kTableSize; ++j) {
+    parallel_rows([&](int j) {  // as GgxTables
       const float r = float(j) / float(kTableSize - 1);
       const float alpha = std::max(r * r, kMinSheenAlpha);
       for (int i = 0; i < kTableSize; ++i) {
@@ -92,7 +110,7 @@ struct SheenTable {
         }
         e.at(i, j) = float(std::min(1.0, s / kSheenTableSamples));
       }
-    }
+    });
   }
 };
 
@@ -107,6 +125,11 @@ const SheenTable& sheen_table() {
 }
 
 }  // namespace
+
+void prepare_bsdf_tables() {
+  (void)ggx_tables();
+  (void)sheen_table();
+}
 
 Vec2 sample_concentric_disc(Vec2 u) {
   // Shirley & Chiu's concentric map keeps the stratification of u.

@@ -26,6 +26,10 @@ Vec3 sample_visible_normal(Vec3 wo, float alpha, Vec2 u);
 float albedo(float mu, float alpha, float f0, float f90);
 }  // namespace ggx
 
+// Builds the GGX and sheen tables now (they are otherwise built at first use); the renderer
+// calls it in its thread arena before the tiles start, so that all its threads share the work.
+void prepare_bsdf_tables();
+
 namespace sheen {
 float d(Vec3 h, float alpha);
 float v(Vec3 wo, Vec3 wi, float alpha);  // Estevez-Kulla visibility (as glTF's sample viewer)

@@ -4,10 +4,11 @@
 
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenEXR/OpenEXRConfig.h>
-#include <OpenImageIO/imageio.h>
 #include <oneapi/tbb/version.h>
 
 #include <stdexcept>
+
+#include "core/image_io.h"
 
 namespace liondance::render {
 
@@ -35,7 +36,7 @@ std::vector<std::pair<std::string, std::string>> library_versions() {
   return {
       {"Embree", embree_version()},
       {"OpenEXR", OPENEXR_VERSION_STRING},
-      {"OpenImageIO", dotted(OIIO::openimageio_version(), 2)},
+      {"OpenImageIO", image_io::codec().version()},  // loads the plugin
       {"OpenColorIO", OCIO_NAMESPACE::GetVersion()},
       {"oneTBB", TBB_runtime_version()},
   };

@@ -2,12 +2,6 @@
 
 #include <unistd.h>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
-#include <OpenImageIO/texture.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +12,7 @@
 #include <vector>
 
 #include "core/fnv.h"
+#include "core/image_io.h"
 #include "render/output_file.h"
 
 namespace liondance::render {
@@ -27,74 +22,66 @@ namespace fs = std::filesystem;
 struct OiioTextures::Impl {
   ColourConfig config;
   fs::path cache;
-  OIIO::TextureSystem* system = nullptr;
+  std::unique_ptr<image_io::TextureCache> system;
   std::mutex build_mutex;  // one conversion at a time per OiioTextures
 
   explicit Impl(ColourConfig c) : config(std::move(c)) {}
-  ~Impl() {
-    if (system) OIIO::TextureSystem::destroy(system);
-  }
 };
 
 namespace {
 
-OIIO::TextureOpt::Wrap to_oiio(TextureWrap w) {
+image_io::Wrap to_wrap(TextureWrap w) {
   switch (w) {
     case TextureWrap::kRepeat:
-      return OIIO::TextureOpt::WrapPeriodic;
+      return image_io::Wrap::kRepeat;
     case TextureWrap::kClamp:
-      return OIIO::TextureOpt::WrapClamp;
+      return image_io::Wrap::kClamp;
     case TextureWrap::kMirror:
-      return OIIO::TextureOpt::WrapMirror;
+      return image_io::Wrap::kMirror;
   }
-  return OIIO::TextureOpt::WrapPeriodic;
+  return image_io::Wrap::kRepeat;
 }
 
 class OiioSampler final : public TextureSampler {
  public:
-  OiioSampler(std::shared_ptr<OiioTextures::Impl> impl, OIIO::TextureSystem::TextureHandle* handle,
-              const TextureOptions& options)
-      : impl_(std::move(impl)), handle_(handle) {
-    options_.swrap = to_oiio(options.wrap_s);
-    options_.twrap = to_oiio(options.wrap_t);
-    // Bilinear within a level (glTF's default LINEAR magnification; OIIO's default B-spline
-    // bicubic blurs even a point sample), anisotropic across the mip levels.
-    options_.interpmode = OIIO::TextureOpt::InterpBilinear;
-  }
+  OiioSampler(std::shared_ptr<OiioTextures::Impl> impl, void* handle, const TextureOptions& options)
+      : impl_(std::move(impl)),
+        handle_(handle),
+        wrap_s_(to_wrap(options.wrap_s)),
+        wrap_t_(to_wrap(options.wrap_t)) {}
 
   RGB colour(const TextureLookup& lookup) const override {
-    // TextureOpt is written during a lookup: each call filters with its own copy. A null
-    // Perthread lets OIIO find this thread's own.
-    OIIO::TextureOpt options = options_;
-    float result[3] = {0, 0, 0};
-    impl_->system->texture(handle_, nullptr, options, lookup.uv.x, lookup.uv.y, lookup.duv_dx.x,
-                           lookup.duv_dx.y, lookup.duv_dy.x, lookup.duv_dy.y, 3, result);
+    float result[3];
+    impl_->system->lookup(handle_, wrap_s_, wrap_t_, lookup.uv.x, lookup.uv.y, lookup.duv_dx.x,
+                          lookup.duv_dx.y, lookup.duv_dy.x, lookup.duv_dy.y, result);
     return {result[0], result[1], result[2]};
   }
 
  private:
   std::shared_ptr<OiioTextures::Impl> impl_;
-  OIIO::TextureSystem::TextureHandle* handle_;
-  OIIO::TextureOpt options_;
+  void* handle_;
+  image_io::Wrap wrap_s_, wrap_t_;
 };
 
 // Decodes `bytes` to RGB floats (grey is replicated, alpha dropped).
-std::vector<float> decode_rgb(const std::string& name, std::span<const unsigned char> bytes,
-                              int& width, int& height) {
-  OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
-  auto in = OIIO::ImageInput::open(name, nullptr, &proxy);
-  if (!in) throw TextureError("cannot read texture " + name + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  width = spec.width;
-  height = spec.height;
-  int n = spec.nchannels;
-  std::vector<float> all(std::size_t(width) * std::size_t(height) * std::size_t(n));
-  if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, all.data()))
-    throw TextureError("cannot decode texture " + name + ": " + in->geterror());
-  std::vector<float> rgb(std::size_t(width) * std::size_t(height) * 3);
-  for (std::size_t i = 0, count = rgb.size() / 3; i < count; ++i)
-    for (int c = 0; c < 3; ++c)
-      rgb[i * 3 + std::size_t(c)] = all[i * std::size_t(n) + std::size_t(n >= 3 ? c : 0)];
+image_io::Raster decode_rgb(const std::string& name, std::span<const unsigned char> bytes) {
+  image_io::Raster all;
+  try {
+    all = image_io::codec().decode(name, bytes, -1);
+  } catch (const image_io::PluginError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw TextureError("cannot read texture " + name + ": " + e.what());
+  }
+  const std::size_t n = all.channel_count();
+  image_io::Raster rgb;
+  rgb.width = all.width;
+  rgb.height = all.height;
+  rgb.channels = {"R", "G", "B"};
+  rgb.pixels.resize(std::size_t(all.width) * std::size_t(all.height) * 3);
+  for (std::size_t i = 0, count = rgb.pixels.size() / 3; i < count; ++i)
+    for (std::size_t c = 0; c < 3; ++c)
+      rgb.pixels[i * 3 + c] = all.pixels[i * n + (n >= 3 ? c : 0)];
   return rgb;
 }
 
@@ -114,8 +101,7 @@ OiioTextures::OiioTextures(ColourConfig config, fs::path cache)
   if (ec)
     throw std::runtime_error("cannot create the texture cache " + impl_->cache.string() + ": " +
                              ec.message());
-  impl_->system = OIIO::TextureSystem::create(/*shared=*/true);
-  impl_->system->attribute("max_memory_MB", 1024.0f);
+  impl_->system = image_io::codec().texture_cache(1024.0f);
 }
 
 OiioTextures::~OiioTextures() = default;
@@ -165,32 +151,24 @@ std::shared_ptr<const TextureSampler> OiioTextures::load_memory(
     std::error_code ec;
     if (!fs::is_regular_file(cached, ec)) {
       // Decode, convert into the working space, write a tiled mip-mapped half EXR
-      int width = 0, height = 0;
-      std::vector<float> rgb = decode_rgb(name, bytes, width, height);
-      if (!from.empty() && from != to) config.convert(rgb.data(), rgb.size() / 3, 3, from, to);
-      OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT), rgb.data());
-      OIIO::ImageSpec settings;
-      settings.tile_width = settings.tile_height = 64;
-      settings.set_format(OIIO::TypeDesc::HALF);
-      settings.attribute("compression", "zip");
-      if (!from.empty()) settings.attribute("oiio:ColorSpace", to);
+      image_io::Raster rgb = decode_rgb(name, bytes);
+      if (!from.empty() && from != to)
+        config.convert(rgb.pixels.data(), rgb.pixels.size() / 3, 3, from, to);
       TemporaryOutput out(cached);
-      if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, image,
-                                            out.path().string(), settings))
-        throw std::runtime_error("cannot convert texture " + name + ": " + OIIO::geterror());
+      try {
+        image_io::codec().write_texture(rgb, out.path(), from.empty() ? std::string() : to);
+      } catch (const std::exception& e) {
+        throw std::runtime_error("cannot convert texture " + name + ": " + e.what());
+      }
       out.commit();
     }
   }
 
-  OIIO::TextureSystem::TextureHandle* handle =
-      impl_->system->get_texture_handle(OIIO::ustring(cached.string()));
-  int exists = 0;
-  if (!handle ||
-      !impl_->system->get_texture_info(handle, nullptr, 0, OIIO::ustring("exists"), OIIO::TypeInt,
-                                       &exists) ||
-      !exists)
+  std::string error;
+  void* handle = impl_->system->open(cached, error);
+  if (!handle)
     throw TextureError("cannot open texture " + name + " (converted: " + cached.string() +
-                       "): " + impl_->system->geterror());
+                       "): " + error);
   return std::make_shared<OiioSampler>(impl_, handle, options);
 }
 

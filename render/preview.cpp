@@ -1,17 +1,16 @@
 #include "render/preview.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
 
-#include "render/output_file.h"
+#include "core/atomic_file.h"
+#include "core/image_io.h"
 
 namespace liondance::render {
 
 bool preview_format_supported(const std::filesystem::path& path) {
-  return path.has_extension() && OIIO::ImageOutput::create(path.string()) != nullptr;
+  return path.has_extension() && image_io::codec().can_write(path.string());
 }
 
 PreviewView resolve_preview_view(const ColourConfig& config, const PreviewView& requested) {
@@ -34,30 +33,37 @@ void write_preview(const std::filesystem::path& path, int width, int height, int
     throw std::invalid_argument("preview " + path.string() + ": empty image");
   if (channels != 3 && channels != 4)
     throw std::invalid_argument("preview " + path.string() + ": needs 3 or 4 channels");
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path.string());
-  if (!out)
+  image_io::Codec& codec = image_io::codec();
+  if (!codec.can_write(path.string()))
     throw std::invalid_argument("preview " + path.string() +
                                 ": no image format for that extension (use .png or .jpg)");
 
   // Display-referred RGB through the view transform
   std::size_t count = std::size_t(width) * std::size_t(height);
-  std::vector<float> rgb(count * 3);
+  image_io::Raster image;
+  image.width = width;
+  image.height = height;
+  image.channels = {"R", "G", "B"};
+  std::vector<float>& rgb = image.pixels;
+  rgb.resize(count * 3);
   for (std::size_t i = 0; i < count; ++i)
     for (int c = 0; c < 3; ++c)
       rgb[i * 3 + std::size_t(c)] = pixels[i * std::size_t(channels) + std::size_t(c)];
   PreviewView v = resolve_preview_view(config, view);
   config.apply_display_view(rgb.data(), count, 3, space, v.display, v.view);
 
-  // 8 bits, quantised by OpenImageIO (clamped, rounded), into a temporary renamed over the target
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", v.display);
-  spec.attribute("Software", "liondance");
-  spec.attribute("ImageDescription", "view: " + v.display + " / " + v.view);
-  TemporaryOutput temporary(path);
-  if (!out->open(temporary.path().string(), spec) ||
-      !out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) || !out->close())
-    throw std::runtime_error("cannot write preview " + path.string() + ": " + out->geterror());
-  temporary.commit();
+  // 8 bits, quantised by OpenImageIO (clamped, rounded), encoded in memory and written atomically
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = codec.encode(path.string(), image, image_io::Depth::kUInt8,
+                         {{"oiio:ColorSpace", v.display},
+                          {"Software", "liondance"},
+                          {"ImageDescription", "view: " + v.display + " / " + v.view}});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write preview " + path.string() + ": " + e.what());
+  }
+  write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace liondance::render

@@ -3,8 +3,6 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
-#include <pmmintrin.h>
-#include <xmmintrin.h>
 
 #include <atomic>
 #include <chrono>
@@ -12,30 +10,15 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "render/bsdf.h"
 #include "render/embree_scene.h"
 #include "render/filter.h"
+#include "render/flush_denormals.h"
 #include "render/integrator.h"
 
 namespace liondance::render {
 
 namespace {
-
-// Sets flush-to-zero and denormals-are-zero for the current thread (Embree's requirement for
-// render threads) and restores the previous mode when it goes out of scope, so TBB worker
-// threads shared with other code are left as they were found.
-class ScopedFlushDenormals {
- public:
-  ScopedFlushDenormals() : saved_(_mm_getcsr()) {
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-  }
-  ~ScopedFlushDenormals() { _mm_setcsr(saved_); }
-  ScopedFlushDenormals(const ScopedFlushDenormals&) = delete;
-  ScopedFlushDenormals& operator=(const ScopedFlushDenormals&) = delete;
-
- private:
-  unsigned saved_;
-};
 
 void validate(const RenderSettings& s) {
   if (s.width <= 0 || s.height <= 0) throw std::invalid_argument("render: width and height > 0");
@@ -110,6 +93,7 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
   tbb::task_arena arena(threads);
   arena.execute([&] {
     ScopedFlushDenormals ftz;
+    prepare_bsdf_tables();  // with every thread of the arena, before the tiles wait on them
     // Build the BVHs (prototypes once, the frame's meshes every time)
     const auto build_start = Clock::now();
     const int refits_before = impl_->accel.refits();

@@ -125,6 +125,30 @@ TEST(RenderCli, ResumeAfterAKillCompletesTheRange) {
   }
 }
 
+// Rendering and resuming EXR frames never load OpenImageIO (core/image_io.h: a farm task's
+// start-up): with the plugin unavailable they still work; previews need it and say so.
+TEST(RenderCli, FramesAndResumeWorkWithoutTheImagePlugin) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  const std::string missing = (dir / "no-such-dir/liondance-oiio.so").string();
+  ASSERT_EQ(setenv("LIONDANCE_OIIO_PLUGIN", missing.c_str(), 1), 0);
+  Result r = run(dir.path(), {"render", "tiny.json", "--frames", "1-2", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  r = run(dir.path(), {"render", "tiny.json", "--frames", "1-3", "--resume", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "1 frames rendered, 2 already complete")) << r.out;
+  for (int f = 1; f <= 3; ++f)
+    EXPECT_TRUE(pipeline::check_frame(dir / ("out/tiny.000" + std::to_string(f) + ".exr"), 96, 54,
+                                      {"R", "G", "B", "A"})
+                    .ok);
+  r = run(dir.path(), {"render", "tiny.json", "--frames", "4", "--preview"});
+  unsetenv("LIONDANCE_OIIO_PLUGIN");
+  EXPECT_EQ(r.code, 1) << describe(r);
+  EXPECT_FALSE(fs::exists(dir / "out/tiny.0004.exr")) << "it fails before rendering";
+  EXPECT_TRUE(contains(r.err, "cannot load the OpenImageIO plugin")) << r.err;
+  EXPECT_TRUE(contains(r.err, missing)) << r.err;
+}
+
 TEST(RenderCli, BadShotFieldsAndFrameListsExit2NamingTheField) {
   TempDir dir;
   struct Case {
