@@ -12,6 +12,7 @@ add_library(liondance_render
   preview.cpp
   # Light transport (the path tracer's core): docs/render.md
   bsdf.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/bsdf_tables.inc
   camera.cpp
   distribution.cpp
   embree_scene.cpp
@@ -23,10 +24,27 @@ add_library(liondance_render
   math.cpp
   progress.cpp
   renderer.cpp
-  sampler.cpp
   texture.cpp
 )
 add_library(liondance::render ALIAS liondance_render)
+
+# The lobes' closed forms, direction samplers and Sobol points: what the build-time integration of
+# the BSDF albedo tables needs (render/bsdf_tables.h), so they come first.
+add_library(liondance_render_lobes STATIC bsdf_tables.cpp microfacet.cpp sampler.cpp)
+target_include_directories(liondance_render_lobes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(liondance_render_lobes PRIVATE TBB::tbb)
+liondance_target_defaults(liondance_render_lobes)
+add_executable(make_bsdf_tables tools/make_bsdf_tables.cpp)
+target_link_libraries(make_bsdf_tables PRIVATE liondance_render_lobes)
+set_target_properties(make_bsdf_tables PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+liondance_target_defaults(make_bsdf_tables)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/bsdf_tables.inc
+  COMMAND make_bsdf_tables ${CMAKE_CURRENT_BINARY_DIR}/bsdf_tables.inc
+  DEPENDS make_bsdf_tables
+  COMMENT "Integrating the BSDF albedo tables")
+target_include_directories(liondance_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(liondance_render PUBLIC liondance_render_lobes)
 target_include_directories(liondance_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(liondance_render
   PUBLIC liondance::core

@@ -21,14 +21,11 @@ float lambda(Vec3 w, float alpha);
 float g1(Vec3 w, float alpha);
 float g2(Vec3 wo, Vec3 wi, float alpha);  // height-correlated Smith
 Vec3 sample_visible_normal(Vec3 wo, float alpha, Vec2 u);
-// Directional albedo of the GGX lobe for Schlick Fresnel F0 + (F90 - F0)(1 - cos)^5, from a
-// table integrated numerically at first use: f0 * E1(mu, alpha) + (f90 - f0) * E2(mu, alpha).
+// Directional albedo of the GGX lobe for Schlick Fresnel F0 + (F90 - F0)(1 - cos)^5, from tables
+// integrated numerically at build time (render/bsdf_tables.h): f0 * E1(mu, alpha) + (f90 - f0)
+// * E2(mu, alpha).
 float albedo(float mu, float alpha, float f0, float f90);
 }  // namespace ggx
-
-// Builds the GGX and sheen tables now (they are otherwise built at first use); the renderer
-// calls it in its thread arena before the tiles start, so that all its threads share the work.
-void prepare_bsdf_tables();
 
 namespace sheen {
 float d(Vec3 h, float alpha);

@@ -10,7 +10,6 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "render/bsdf.h"
 #include "render/embree_scene.h"
 #include "render/filter.h"
 #include "render/flush_denormals.h"
@@ -93,7 +92,6 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
   tbb::task_arena arena(threads);
   arena.execute([&] {
     ScopedFlushDenormals ftz;
-    prepare_bsdf_tables();  // with every thread of the arena, before the tiles wait on them
     // Build the BVHs (prototypes once, the frame's meshes every time)
     const auto build_start = Clock::now();
     const int refits_before = impl_->accel.refits();
