@@ -18,3 +18,4 @@ target_link_libraries(liondance PRIVATE
   liondance::compare CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt)
 liondance_target_defaults(liondance)
+install(TARGETS liondance RUNTIME DESTINATION bin)
