@@ -7,7 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/atomic_file.h"
 #include "core/image_io.h"
 
 namespace liondance::cli {
@@ -178,14 +177,7 @@ void write_contact_sheet(const std::filesystem::path& path, const std::vector<Sh
   for (std::size_t f = 0; f < frames.size(); ++f)
     codec.draw_text(image, gap + int(f) * (cw + gap) + 4, title_h + 20, frames[f].label, 18, font,
                     white);
-  std::vector<unsigned char> bytes;
-  try {
-    bytes = codec.encode(path.string(), image, image_io::Depth::kUInt8, {});
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": cannot write the contact sheet: " + e.what());
-  }
-  write_file_atomically(
-      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  image_io::write_file(path, image, image_io::Depth::kUInt8);
 }
 
 }  // namespace liondance::cli

@@ -5,7 +5,6 @@
 #include <memory>
 #include <string_view>
 
-#include "core/atomic_file.h"
 #include "core/image_io.h"
 
 namespace liondance::compare {
@@ -123,20 +122,9 @@ Image downscale(const Image& image, int max_width, bool max_pool) {
 
 namespace {
 
-// Encodes in memory through OpenImageIO, then writes the bytes with write_file_atomically, so
-// a reader never sees a half-written image.
-void write_encoded(const fs::path& path, image_io::Raster raster, image_io::Depth depth) {
-  std::vector<unsigned char> bytes;
-  try {
-    bytes =
-        image_io::codec().encode(path.string(), raster, depth, {{"Software", "liondance compare"}});
-  } catch (const image_io::PluginError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
-  }
-  write_file_atomically(
-      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+// Through OpenImageIO, written atomically: a reader never sees a half-written image.
+void write_encoded(const fs::path& path, const image_io::Raster& raster, image_io::Depth depth) {
+  image_io::write_file(path, raster, depth, {{"Software", "liondance compare"}});
 }
 
 }  // namespace
@@ -152,7 +140,7 @@ void write_8bit(const fs::path& path, int width, int height, int channels, const
   r.channels = kNames[channels - 1];
   r.pixels.assign(pixels,
                   pixels + std::size_t(width) * std::size_t(height) * std::size_t(channels));
-  write_encoded(path, std::move(r), image_io::Depth::kUInt8);
+  write_encoded(path, r, image_io::Depth::kUInt8);
 }
 
 void write_exr(const fs::path& path, const Image& image) {
@@ -161,7 +149,7 @@ void write_exr(const fs::path& path, const Image& image) {
   r.height = image.height;
   r.channels = image.channels;
   r.pixels = image.pixels;
-  write_encoded(path, std::move(r), image_io::Depth::kFloat);
+  write_encoded(path, r, image_io::Depth::kFloat);
 }
 
 }  // namespace liondance::compare

@@ -6,7 +6,10 @@
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
+#include <string_view>
 #include <vector>
+
+#include "core/atomic_file.h"
 
 namespace liondance::image_io {
 
@@ -81,6 +84,19 @@ Codec& codec() {
   Codec* c = load();
   g_codec.store(c, std::memory_order_release);
   return *c;
+}
+
+void write_file(const fs::path& path, const Raster& image, Depth depth,
+                const Attributes& attributes) {
+  Codec& c = codec();
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = c.encode(path.string(), image, depth, attributes);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
+  }
+  write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 bool loaded() {

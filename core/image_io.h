@@ -80,6 +80,12 @@ class PluginError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Encodes `image` (Codec::encode, the format from the extension) and writes it atomically (a
+// temporary beside `path`, renamed over it). Throws PluginError, or std::runtime_error naming
+// `path`.
+void write_file(const std::filesystem::path& path, const Raster& image, Depth depth,
+                const Attributes& attributes = {});
+
 // Loads the plugin on first use (thread-safe): $LIONDANCE_OIIO_PLUGIN if set, else
 // <executable's folder>/../lib/liondance/liondance-oiio.so, else the build tree's. Throws
 // PluginError.

@@ -5,7 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/process.h"
 
@@ -113,14 +112,7 @@ void write_review_sheet(const std::vector<std::filesystem::path>& previews,
     codec.draw_text(out, x + 2, y + kLabel - 5, "frame " + std::to_string(frames[pick[i]]), 16,
                     "DejaVuSans", white);
   }
-  std::vector<unsigned char> bytes;
-  try {
-    bytes = codec.encode(sheet.string(), out, image_io::Depth::kUInt8, {});
-  } catch (const std::exception& e) {
-    throw std::runtime_error(sheet.string() + ": " + e.what());
-  }
-  write_file_atomically(
-      sheet, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  image_io::write_file(sheet, out, image_io::Depth::kUInt8);
 }
 
 }  // namespace liondance::pipeline

@@ -30,25 +30,10 @@ struct OiioTextures::Impl {
 
 namespace {
 
-image_io::Wrap to_wrap(TextureWrap w) {
-  switch (w) {
-    case TextureWrap::kRepeat:
-      return image_io::Wrap::kRepeat;
-    case TextureWrap::kClamp:
-      return image_io::Wrap::kClamp;
-    case TextureWrap::kMirror:
-      return image_io::Wrap::kMirror;
-  }
-  return image_io::Wrap::kRepeat;
-}
-
 class OiioSampler final : public TextureSampler {
  public:
   OiioSampler(std::shared_ptr<OiioTextures::Impl> impl, void* handle, const TextureOptions& options)
-      : impl_(std::move(impl)),
-        handle_(handle),
-        wrap_s_(to_wrap(options.wrap_s)),
-        wrap_t_(to_wrap(options.wrap_t)) {}
+      : impl_(std::move(impl)), handle_(handle), wrap_s_(options.wrap_s), wrap_t_(options.wrap_t) {}
 
   RGB colour(const TextureLookup& lookup) const override {
     float result[3];

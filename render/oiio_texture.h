@@ -15,13 +15,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/image_io.h"
 #include "render/colour.h"
 #include "render/texture.h"
 
 namespace liondance::render {
 
 enum class TextureRole { kColour, kData };
-enum class TextureWrap { kRepeat, kClamp, kMirror };
+using TextureWrap = image_io::Wrap;  // kRepeat, kClamp, kMirror
 
 struct TextureOptions {
   TextureRole role = TextureRole::kColour;

@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/image_io.h"
 
 namespace liondance::render {
@@ -53,17 +52,10 @@ void write_preview(const std::filesystem::path& path, int width, int height, int
   config.apply_display_view(rgb.data(), count, 3, space, v.display, v.view);
 
   // 8 bits, quantised by OpenImageIO (clamped, rounded), encoded in memory and written atomically
-  std::vector<unsigned char> bytes;
-  try {
-    bytes = codec.encode(path.string(), image, image_io::Depth::kUInt8,
-                         {{"oiio:ColorSpace", v.display},
-                          {"Software", "liondance"},
-                          {"ImageDescription", "view: " + v.display + " / " + v.view}});
-  } catch (const std::exception& e) {
-    throw std::runtime_error("cannot write preview " + path.string() + ": " + e.what());
-  }
-  write_file_atomically(
-      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  image_io::write_file(path, image, image_io::Depth::kUInt8,
+                       {{"oiio:ColorSpace", v.display},
+                        {"Software", "liondance"},
+                        {"ImageDescription", "view: " + v.display + " / " + v.view}});
 }
 
 }  // namespace liondance::render
