@@ -124,6 +124,9 @@ double smooth5_inverse(double y) {
 
 // x kept inside the middle 90% of [r.min, r.max]: unchanged up to 80% of that half-width,
 // then approaching its edge asymptotically (C1). A locked range [m, m] gives m.
+constexpr double kSwivelProbe = 1e-3;               // radians, for the abduction guard's rate
+constexpr double kAbductionMargin = 4.0 * kDegree;  // the guard acts this near the limits
+
 double soft_limit(double x, DofRange r) {
   const double mid = 0.5 * (r.min + r.max), half = 0.45 * (r.max - r.min);
   if (!(half > 0.0)) return mid;
@@ -269,6 +272,7 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
     // +x twists the hip by about +x and the ankle by -x), three fixed rounds.
     const DofRange twist = joint_limits(hip).range[2];
     const DofRange foot_twist = joint_limits(hip + 2).range[2];
+    const DofRange abduction = joint_limits(hip).range[1];
     const Quat pelvis_inv = conjugate(world[kPelvis].rotation);
     auto solve = [&](double raise) {
       const Vec3 root = world[hip].translation;
@@ -278,9 +282,23 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
       const Vec3 up = normalize(root - ankle, {0.0, 0.0, 1.0});
       const Quat foot = rot_z(yaw) * rot_y(raise);
       for (int round = 0; round < 3; ++round) {
-        const double c = euler_yxz(pelvis_inv * leg.upper).z;
+        const Vec3 e = euler_yxz(pelvis_inv * leg.upper);
+        const double c = e.z;
         const double ca = euler_yxz(conjugate(leg.lower) * foot).z;
-        const double turn = soft_limit(c, twist) - c + ca - soft_limit(ca, foot_twist);
+        double turn = soft_limit(c, twist) - c + ca - soft_limit(ca, foot_twist);
+        // Abduction guard, for a swinging leg (faded in with relax): the turn that takes the
+        // hip's abduction back towards its soft limit, from its rate of change with the turn
+        // (a finite difference; regularised where the turn barely changes it).
+        const double b_excess =
+            t.relax[side] *
+            (smooth_max(e.y - (abduction.max - kAbductionMargin), 0.0, kAbductionMargin) -
+             smooth_max(abduction.min + kAbductionMargin - e.y, 0.0, kAbductionMargin));
+        if (b_excess != 0.0) {
+          const TwoBoneSolution probe = solve_two_bone(
+              root, ankle, s.thigh(), s.shank(), rotate(axis_angle(up, kSwivelProbe), pole), 1.0);
+          const double slope = (euler_yxz(pelvis_inv * probe.upper).y - e.y) / kSwivelProbe;
+          turn -= std::clamp(b_excess * slope / (slope * slope + 0.05), -0.5, 0.5);
+        }
         if (turn == 0.0) break;
         pole = rotate(axis_angle(up, turn), pole);
         leg = solve_two_bone(root, ankle, s.thigh(), s.shank(), pole, 1.0);

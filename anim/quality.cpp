@@ -91,6 +91,7 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
     const DancerPoses p = perf.pose_at(t);
     r.ik_failures += p.unreached;
     r.max_grip_gap_mm = std::max(r.max_grip_gap_mm, 1e3 * p.grip_gap);
+    if (1e3 * p.grip_gap > QualityReport::kGripOffMm) r.grip_off_fraction += 1.0;
 
     // Feet: slide, plates, penetration, clearance
     for (int leg = 0; leg < 4; ++leg) {
@@ -183,6 +184,7 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
     sum += dj;
   }
   if (!perf.swings().empty()) r.mean_dimensionless_jerk = sum / double(perf.swings().size());
+  if (r.samples > 0) r.grip_off_fraction /= double(r.samples);
   return r;
 }
 
@@ -208,6 +210,7 @@ std::string describe(const QualityReport& r) {
   add("closest approach of the dancers: %.4f m (%s); interpenetration %.4f mm",
       r.min_body_distance_m, r.closest_parts.c_str(), r.interpenetration_mm);
   add("tail grip gap: %.2f mm", r.max_grip_gap_mm);
+  add("tail hands off the waist (> 50 mm): %.1f %% of samples", 100.0 * r.grip_off_fraction);
   add("max joint jerk: %.1f m/s^3", r.max_joint_jerk);
   add("dimensionless swing jerk: max %.0f, mean %.0f", r.max_dimensionless_jerk,
       r.mean_dimensionless_jerk);

@@ -41,6 +41,9 @@ struct QualityReport {
   double interpenetration_mm = 0.0;  // max(0, -min_body_distance)
   std::string closest_parts;         // e.g. "tail:head / head:waist"
   double max_grip_gap_mm = 0.0;      // tail dancer's hands short of the head dancer's waist
+  // Share of the samples where they stop more than kGripOffMm short (the hands visibly off).
+  double grip_off_fraction = 0.0;
+  static constexpr double kGripOffMm = 50.0;
 
   // Smoothness
   double max_joint_jerk = 0.0;  // m/s^3, world joint positions (third differences)

@@ -70,6 +70,8 @@ std::string table(const anim::QualityReport& q, const anim::ShotStretch& s) {
   row("min body distance", fmt::format("{:.3f} m ({})", q.min_body_distance_m, q.closest_parts));
   row("interpenetration", fmt::format("{:.1f} mm", q.interpenetration_mm));
   row("max grip gap", fmt::format("{:.1f} mm", q.max_grip_gap_mm));
+  row("hands off the waist (> 50 mm)",
+      fmt::format("{:.1f} % of samples", 100.0 * q.grip_off_fraction));
   row("max joint jerk", fmt::format("{:.1f} m/s^3", q.max_joint_jerk));
   row("dimensionless jerk (max / mean)",
       fmt::format("{:.0f} / {:.0f}", q.max_dimensionless_jerk, q.mean_dimensionless_jerk));
@@ -103,6 +105,7 @@ ordered_json report_json(const anim::QualityReport& q, const anim::ShotStretch& 
                   {"interpenetration_mm", num(q.interpenetration_mm)},
                   {"closest_parts", q.closest_parts},
                   {"max_grip_gap_mm", num(q.max_grip_gap_mm)},
+                  {"grip_off_fraction", num(q.grip_off_fraction)},
                   {"max_joint_jerk", num(q.max_joint_jerk)},
                   {"max_dimensionless_jerk", num(q.max_dimensionless_jerk)},
                   {"mean_dimensionless_jerk", num(q.mean_dimensionless_jerk)}};

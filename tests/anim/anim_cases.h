@@ -25,13 +25,13 @@ inline PlanCase plan_case(planner::LayoutKind kind, std::uint64_t seed) {
   return c;
 }
 
-// Every kind, seeds 1-3.
+// Every kind, seeds 1-6.
 inline const std::vector<PlanCase>& all_cases() {
   static const std::vector<PlanCase> cases = [] {
     std::vector<PlanCase> v;
     for (auto kind : {planner::LayoutKind::kCompetition, planner::LayoutKind::kGrid,
                       planner::LayoutKind::kQuincunx, planner::LayoutKind::kRandom})
-      for (std::uint64_t seed = 1; seed <= 3; ++seed)
+      for (std::uint64_t seed = 1; seed <= 6; ++seed)
         v.push_back(plan_case(kind, seed));
     return v;
   }();

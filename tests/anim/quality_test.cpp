@@ -44,10 +44,10 @@ TEST(Quality, FeetAndBodiesOnGeneratedLayouts) {
 }
 
 // The full bars of issue 3 on the plans the planner makes for every generated layout kind,
-// seeds 1-3 (docs/anim.md, "Status"). The grip gap is measured (printed above), not barred
+// seeds 1-6 (docs/anim.md, "Status"). The grip gap is measured (printed above), not barred
 // here: the planner's separations go beyond the grip's reach (see GripReachesTheWaist).
 TEST(Quality, AllBarsOnGeneratedLayouts) {
-  ASSERT_EQ(measured().size(), 12u);
+  ASSERT_EQ(measured().size(), 24u);
   for (const Measured& m : measured()) {
     const auto& c = *m.plan;
     const QualityReport& r = m.report;
@@ -74,6 +74,7 @@ TEST(Quality, GripReachesTheWaist) {
       const Performance perf(piles, {{{0, 1, 2, 3}}});
       const QualityReport r = measure_quality(perf);
       EXPECT_LE(r.max_grip_gap_mm, 1.0) << "separation " << s << " height " << dz;
+      EXPECT_EQ(r.grip_off_fraction, 0.0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.limit_violations, 0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.ik_failures, 0) << "separation " << s << " height " << dz;
       EXPECT_GE(r.min_body_distance_m, 0.0) << "separation " << s << " height " << dz;
@@ -81,7 +82,9 @@ TEST(Quality, GripReachesTheWaist) {
   // Beyond the reach the gap is reported.
   const planner::Piles far{
       {0.8, 0.25, 1.5}, {0.8, -0.25, 1.5}, {-0.8, 0.25, 1.5}, {-0.8, -0.25, 1.5}};
-  EXPECT_GT(measure_quality(Performance(far, {{{0, 1, 2, 3}}})).max_grip_gap_mm, 100.0);
+  const QualityReport apart = measure_quality(Performance(far, {{{0, 1, 2, 3}}}));
+  EXPECT_GT(apart.max_grip_gap_mm, 100.0);
+  EXPECT_DOUBLE_EQ(apart.grip_off_fraction, 1.0) << "hands off in every sample";
 }
 
 // A step far beyond a leg's reach: the measures must see it.
