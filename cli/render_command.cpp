@@ -26,6 +26,7 @@
 #include "pipeline/production.h"
 #include "pipeline/review.h"
 #include "render/colour.h"
+#include "render/embree_scene.h"
 #include "render/exr_output.h"
 #include "render/film_output.h"
 #include "render/preview.h"
@@ -232,7 +233,8 @@ int run_render(const RenderArgs& args) {
     metadata.frame = frame;
     metadata.strings = {{"liondance:shot", std::filesystem::path(shot.file).filename().string()},
                         {"liondance:planKey", pipeline::plan_key(shot.planner)},
-                        {"liondance:ocioConfig", colour.source()}};
+                        {"liondance:ocioConfig", colour.source()},
+                        {"liondance:embree", render::default_embree_config()}};
     render::write_exr(path, settings.width, settings.height, chosen_layers(result.film, shot),
                       metadata, *compression);
     if (previews) {

@@ -184,8 +184,16 @@ struct EmbreeAccel::Impl {
   }
 };
 
+std::string default_embree_config() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return "isa=avx2";
+  if (__builtin_cpu_supports("sse4.2")) return "isa=sse4.2";
+  return "isa=sse2";
+}
+
 EmbreeAccel::EmbreeAccel(const std::string& device_config) : impl_(std::make_unique<Impl>()) {
-  const std::string config = device_config.empty() ? "verbose=0" : "verbose=0," + device_config;
+  const std::string config =
+      "verbose=0," + (device_config.empty() ? default_embree_config() : device_config);
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(impl_->device, on_error, &impl_->errors);

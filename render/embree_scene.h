@@ -56,10 +56,16 @@ struct RayHit {
   int instance = -1;  // -1 for per-frame meshes
 };
 
+// The Embree kernels every render uses unless told otherwise: "isa=avx2" on CPUs with AVX2 and
+// FMA (every x86-64 CPU since 2013-2015), else "isa=sse4.2", else "isa=sse2". Embree would
+// pick the widest the CPU has, and its AVX-512 and AVX2 kernels order and round intersections
+// differently (a frame differs in ~20 % of its pixels' last bits): pinned, an AVX-512 node and
+// an AVX2 node render the same bits. Explicit, it also overrides a stray .embree3 file.
+std::string default_embree_config();
+
 class EmbreeAccel {
  public:
-  // `device_config` is passed to rtcNewDevice (e.g. "isa=avx2" pins Embree's kernels, for
-  // results that are bit-identical across machines with different instruction sets).
+  // `device_config` is passed to rtcNewDevice (e.g. "isa=avx2"); empty: default_embree_config().
   explicit EmbreeAccel(const std::string& device_config = {});
   ~EmbreeAccel();
   EmbreeAccel(const EmbreeAccel&) = delete;

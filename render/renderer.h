@@ -36,8 +36,9 @@ struct RenderResult {
 // render at a time per Renderer. Throws std::invalid_argument for malformed scenes.
 class Renderer {
  public:
-  // `embree_device_config` goes to rtcNewDevice: "isa=avx2" (say) pins Embree's kernels so the
-  // same settings give bit-identical films on machines with different instruction sets.
+  // `embree_device_config` goes to rtcNewDevice; empty: default_embree_config() (render/
+  // embree_scene.h), which pins Embree's kernels so that the same settings give bit-identical
+  // films on machines with different instruction sets.
   explicit Renderer(const std::string& embree_device_config = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;

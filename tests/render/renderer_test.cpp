@@ -3,11 +3,14 @@
 
 #include "render/renderer.h"
 
+#include "render/embree_scene.h"
+
 #include <gtest/gtest.h>
 #include <xmmintrin.h>
 
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <memory>
 
 #include "tests/render/render_scenes.h"
@@ -96,6 +99,33 @@ TEST(Renderer, BitIdenticalForAnyThreadCountAndTileSize) {
   EXPECT_NE(0, std::memcmp(one.film.layer("beauty").pixels.data(),
                            other.film.layer("beauty").pixels.data(),
                            one.film.layer("beauty").pixels.size() * sizeof(float)));
+}
+
+// The default kernels are pinned (default_embree_config), not Embree's widest: a renderer left
+// at its default and one told the pinned ISA explicitly give the same bits, and on a CPU with
+// AVX-512 its own kernels would not (which is why the default is pinned).
+TEST(Renderer, DefaultEmbreeKernelsArePinnedAcrossInstructionSets) {
+  const std::string pinned = lr::default_embree_config();
+  EXPECT_TRUE(pinned == "isa=avx2" || pinned == "isa=sse4.2" || pinned == "isa=sse2") << pinned;
+  const lr::Scene scene = busy_scene();
+  lr::RenderSettings s = lr::testing::tiny_settings(48, 32, 4);
+  s.max_bounces = 6;
+  s.seed = 3;
+  lr::Renderer by_default, explicit_isa(pinned);
+  const lr::RenderResult a = by_default.render(scene, s), b = explicit_isa.render(scene, s);
+  expect_identical(a.film, b.film);
+  __builtin_cpu_init();
+  if (pinned == "isa=avx2" && __builtin_cpu_supports("avx512f")) {
+    lr::Renderer widest("isa=avx512");
+    const lr::RenderResult c = widest.render(scene, s);
+    std::cout << "AVX-512 kernels vs the pinned AVX2 ones: "
+              << (std::memcmp(a.film.layer("beauty").pixels.data(),
+                              c.film.layer("beauty").pixels.data(),
+                              a.film.layer("beauty").pixels.size() * sizeof(float)) == 0
+                      ? "same bits"
+                      : "different bits")
+              << " on this scene\n";
+  }
 }
 
 TEST(Renderer, NanSamplesAreCountedAndNeverReachTheFilm) {
