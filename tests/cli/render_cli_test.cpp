@@ -8,7 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+
 #include "pipeline/frame_check.h"
+#include "render/embree_scene.h"
 #include "tests/cli/cli_runner.h"
 
 namespace liondance::cli_test {
@@ -59,6 +64,11 @@ TEST(RenderCli, RendersFramesWithLogMovieAndSheet) {
   EXPECT_GT(fs::file_size(dir / "out/tiny.contact.png"), 1000u);
   EXPECT_TRUE(fs::exists(dir / "out/preview/tiny.0002.png"));
   EXPECT_TRUE(contains(r.err, "frame 2")) << "progress names the frame";
+  // Each frame names the Embree kernels it was traced with (pinned: render/embree_scene.h).
+  Imf::InputFile exr((dir / "out/tiny.0001.exr").c_str());
+  const auto* kernels = exr.header().findTypedAttribute<Imf::StringAttribute>("liondance:embree");
+  ASSERT_TRUE(kernels);
+  EXPECT_EQ(kernels->value(), render::default_embree_config());
 }
 
 TEST(RenderCli, AFrameAloneEqualsTheSameFrameInARangeWithAnyThreadCount) {
