@@ -85,13 +85,14 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
   const auto& piles = perf.piles();
   JerkTracker jerk;
   double worst_excess = 0.0;
+  int grip_off = 0;  // samples with the hands off the waist
 
   for (int i = 0; i < r.samples; ++i) {
     const double t = std::min(i * dt, r.seconds);
     const DancerPoses p = perf.pose_at(t);
     r.ik_failures += p.unreached;
     r.max_grip_gap_mm = std::max(r.max_grip_gap_mm, 1e3 * p.grip_gap);
-    if (1e3 * p.grip_gap > QualityReport::kGripOffMm) r.grip_off_fraction += 1.0;
+    if (1e3 * p.grip_gap > QualityReport::kGripOffMm) ++grip_off;
 
     // Feet: slide, plates, penetration, clearance
     for (int leg = 0; leg < 4; ++leg) {
@@ -184,7 +185,7 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
     sum += dj;
   }
   if (!perf.swings().empty()) r.mean_dimensionless_jerk = sum / double(perf.swings().size());
-  if (r.samples > 0) r.grip_off_fraction /= double(r.samples);
+  if (r.samples > 0) r.grip_off_fraction = double(grip_off) / double(r.samples);
   return r;
 }
 

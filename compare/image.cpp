@@ -21,11 +21,10 @@ Image read_image(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     throw ReadError("cannot read " + path.string() + ": no such file");
+  image_io::Codec& codec = image_io::codec();  // a PluginError says where it looked
   image_io::Raster r;
   try {
-    r = image_io::codec().read(path, -1);
-  } catch (const image_io::PluginError&) {
-    throw;
+    r = codec.read(path, -1);
   } catch (const std::exception& e) {
     throw ReadError("cannot read " + path.string() + ": " + e.what());
   }

@@ -1,7 +1,6 @@
 #include "core/image_io.h"
 
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <cstdlib>

@@ -31,7 +31,7 @@ struct Raster {
   std::size_t channel_count() const { return channels.size(); }
 };
 
-enum class Depth { kUInt8, kHalf, kFloat };
+enum class Depth { kUInt8, kFloat };
 enum class Wrap { kRepeat, kClamp, kMirror };
 
 using Attributes = std::vector<std::pair<std::string, std::string>>;
@@ -91,7 +91,7 @@ void write_file(const std::filesystem::path& path, const Raster& image, Depth de
 // PluginError.
 Codec& codec();
 
-// Whether this process has loaded the plugin (for tests and the farm's overhead benchmark).
+// Whether this process has loaded the plugin (tests check that rendering EXRs does not).
 bool loaded();
 
 // Bumped whenever Codec changes, so that a stale plugin is refused rather than miscalled.

@@ -9,9 +9,6 @@
 #include <OpenImageIO/texture.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
-#include <iterator>
 
 #include "core/image_io.h"
 
@@ -25,8 +22,6 @@ OIIO::TypeDesc to_oiio(Depth d) {
   switch (d) {
     case Depth::kUInt8:
       return OIIO::TypeDesc::UINT8;
-    case Depth::kHalf:
-      return OIIO::TypeDesc::HALF;
     case Depth::kFloat:
       return OIIO::TypeDesc::FLOAT;
   }

@@ -12,11 +12,10 @@ namespace liondance::pipeline {
 
 void preview_from_frame(const std::filesystem::path& exr, const std::filesystem::path& png,
                         const render::ColourConfig& colour, const render::PreviewView& view) {
+  image_io::Codec& codec = image_io::codec();  // a PluginError says where it looked
   image_io::Raster frame;
   try {
-    frame = image_io::codec().read(exr, 4);  // R, G, B, A come first
-  } catch (const image_io::PluginError&) {
-    throw;
+    frame = codec.read(exr, 4);  // R, G, B, A come first
   } catch (const std::exception& e) {
     throw std::runtime_error(exr.string() + ": " + e.what());
   }

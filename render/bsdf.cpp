@@ -1,7 +1,6 @@
 #include "render/bsdf.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "render/bsdf_tables.h"

@@ -42,47 +42,43 @@ void parallel_rows(const Row& row) {
 }
 
 void integrate_ggx(std::vector<float>& e1, std::vector<float>& e2) {
-  {
-    parallel_rows([&](int j) {
-      const float r = float(j) / float(kTableSize - 1);
-      const float alpha = std::max(r * r, kMinAlpha);
-      for (int i = 0; i < kTableSize; ++i) {
-        const Vec3 wo = direction_from_mu(float(i) / float(kTableSize - 1));
-        double s1 = 0, s2 = 0;
-        for (int k = 0; k < kTableSamples; ++k) {
-          // VNDF sampling: the estimator of the F = 1 albedo is G2 / G1(wo).
-          const Vec3 h = ggx::sample_visible_normal(wo, alpha, quadrature_point(k));
-          const float vh = dot(wo, h);
-          const Vec3 wi = h * (2 * vh) - wo;
-          if (wi.z <= 0) continue;
-          const float w = ggx::g2(wo, wi, alpha) / ggx::g1(wo, alpha);
-          s1 += w;
-          s2 += w * pow5(1 - std::max(0.0f, vh));
-        }
-        e1[std::size_t(j * kTableSize + i)] = float(s1 / kTableSamples);
-        e2[std::size_t(j * kTableSize + i)] = float(s2 / kTableSamples);
+  parallel_rows([&](int j) {
+    const float r = float(j) / float(kTableSize - 1);
+    const float alpha = std::max(r * r, kMinAlpha);
+    for (int i = 0; i < kTableSize; ++i) {
+      const Vec3 wo = direction_from_mu(float(i) / float(kTableSize - 1));
+      double s1 = 0, s2 = 0;
+      for (int k = 0; k < kTableSamples; ++k) {
+        // VNDF sampling: the estimator of the F = 1 albedo is G2 / G1(wo).
+        const Vec3 h = ggx::sample_visible_normal(wo, alpha, quadrature_point(k));
+        const float vh = dot(wo, h);
+        const Vec3 wi = h * (2 * vh) - wo;
+        if (wi.z <= 0) continue;
+        const float w = ggx::g2(wo, wi, alpha) / ggx::g1(wo, alpha);
+        s1 += w;
+        s2 += w * pow5(1 - std::max(0.0f, vh));
       }
-    });
-  }
+      e1[std::size_t(j * kTableSize + i)] = float(s1 / kTableSamples);
+      e2[std::size_t(j * kTableSize + i)] = float(s2 / kTableSamples);
+    }
+  });
 }
 
 void integrate_sheen(std::vector<float>& e) {
-  {
-    parallel_rows([&](int j) {
-      const float r = float(j) / float(kTableSize - 1);
-      const float alpha = std::max(r * r, kMinSheenAlpha);
-      for (int i = 0; i < kTableSize; ++i) {
-        const Vec3 wo = direction_from_mu(float(i) / float(kTableSize - 1));
-        double s = 0;
-        for (int k = 0; k < kSheenTableSamples; ++k) {
-          const Vec3 wi = sample_uniform_hemisphere(quadrature_point(k));
-          const Vec3 h = normalize(wo + wi);
-          s += sheen::d(h, alpha) * sheen::v(wo, wi, alpha) * wi.z * (2 * kPi);
-        }
-        e[std::size_t(j * kTableSize + i)] = float(std::min(1.0, s / kSheenTableSamples));
+  parallel_rows([&](int j) {
+    const float r = float(j) / float(kTableSize - 1);
+    const float alpha = std::max(r * r, kMinSheenAlpha);
+    for (int i = 0; i < kTableSize; ++i) {
+      const Vec3 wo = direction_from_mu(float(i) / float(kTableSize - 1));
+      double s = 0;
+      for (int k = 0; k < kSheenTableSamples; ++k) {
+        const Vec3 wi = sample_uniform_hemisphere(quadrature_point(k));
+        const Vec3 h = normalize(wo + wi);
+        s += sheen::d(h, alpha) * sheen::v(wo, wi, alpha) * wi.z * (2 * kPi);
       }
-    });
-  }
+      e[std::size_t(j * kTableSize + i)] = float(std::min(1.0, s / kSheenTableSamples));
+    }
+  });
 }
 
 }  // namespace

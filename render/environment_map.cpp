@@ -16,11 +16,10 @@ Environment load_environment_map(const std::filesystem::path& file, const Colour
     return std::invalid_argument(file.string() + ": environment map: " + problem);
   };
   if (!std::filesystem::is_regular_file(file)) throw fail("no such file");
+  image_io::Codec& codec = image_io::codec();  // a PluginError says where it looked
   image_io::Raster image;
   try {
-    image = image_io::codec().read(file, 3);  // the first three channels, as float
-  } catch (const image_io::PluginError&) {
-    throw;
+    image = codec.read(file, 3);  // the first three channels, as float
   } catch (const std::exception& e) {
     throw fail(e.what());
   }

@@ -50,11 +50,10 @@ class OiioSampler final : public TextureSampler {
 
 // Decodes `bytes` to RGB floats (grey is replicated, alpha dropped).
 image_io::Raster decode_rgb(const std::string& name, std::span<const unsigned char> bytes) {
+  image_io::Codec& codec = image_io::codec();  // a PluginError says where it looked
   image_io::Raster all;
   try {
-    all = image_io::codec().decode(name, bytes, -1);
-  } catch (const image_io::PluginError&) {
-    throw;
+    all = codec.decode(name, bytes, -1);
   } catch (const std::exception& e) {
     throw TextureError("cannot read texture " + name + ": " + e.what());
   }
