@@ -1,0 +1,42 @@
+// The default shot (scenes/default.json), the one a new user renders first: its plan keeps the
+// dancers connected (L5 in [0.6, 1.2] m, the start and goal one row apart), and its animation
+// meets every bar with the tail dancer's hands on the head dancer's waist most of the time
+// (docs/anim.md, "Status").
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "anim/performance.h"
+#include "anim/quality.h"
+#include "planner/search.h"
+#include "shot/shot.h"
+
+namespace liondance::anim {
+namespace {
+
+TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
+  const shot::Shot shot = shot::load_shot(LIONDANCE_SOURCE_DIR "/scenes/default.json");
+  const shot::PlannerInput& in = shot.planner;
+  const planner::Plan plan =
+      planner::Planner(in.piles, in.limits, in.costs).plan(in.start, in.goal);
+  ASSERT_EQ(plan.status, planner::PlanStatus::kFound) << plan.reason;
+  const Performance perf(in.piles, plan.configurations, shot.animation.rhythm);
+  QualityOptions options;
+  options.fps = shot.animation.fps;
+  const QualityReport r = measure_quality(perf, options);
+  std::cout << describe(r) << "\n";
+  EXPECT_LE(r.planted_slide_mm, 1.0);
+  EXPECT_LE(r.penetration_mm, 1.0);
+  EXPECT_EQ(r.ik_failures, 0);
+  EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
+  EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
+  // Measured 29 % (77 % with the old [0.7, 1.6] m and a start two rows apart); the gaps left
+  // (<= 0.26 m) are in the steps that stretch the lion to 1.0-1.2 m with the head dancer
+  // 0.2-0.45 m higher, or that go into and out of stances with it 0.1-0.4 m lower.
+  EXPECT_LE(r.grip_off_fraction, 0.35);
+  EXPECT_LE(r.max_grip_gap_mm, 300.0);
+}
+
+}  // namespace
+}  // namespace liondance::anim
