@@ -20,6 +20,12 @@ double waist_radius(const Skeleton& s) {
 double hand_radius(const Skeleton& s) {
   return 0.045 * s.scale();
 }
+double upper_arm_radius(const Skeleton& s) {
+  return 0.05 * s.scale();
+}
+double forearm_radius(const Skeleton& s) {
+  return 0.04 * s.scale();
+}
 
 Body body_capsules(const Skeleton& s, const std::array<Transform, kJointCount>& w) {
   const double k = s.scale();
@@ -29,11 +35,11 @@ Body body_capsules(const Skeleton& s, const std::array<Transform, kJointCount>& 
   b[kPartChest] = {at(kChest), at(kHead), 0.15 * k};
   const Vec3 skull = w[kHead].apply({0.02 * k, 0.0, 0.11 * k});
   b[kPartHead] = {skull, skull, 0.11 * k};
-  b[kPartLUpperArm] = {at(kLShoulder), at(kLElbow), 0.05 * k};
-  b[kPartLForearm] = {at(kLElbow), at(kLHand), 0.04 * k};
+  b[kPartLUpperArm] = {at(kLShoulder), at(kLElbow), upper_arm_radius(s)};
+  b[kPartLForearm] = {at(kLElbow), at(kLHand), forearm_radius(s)};
   b[kPartLHand] = {at(kLHand), at(kLHand), hand_radius(s)};
-  b[kPartRUpperArm] = {at(kRShoulder), at(kRElbow), 0.05 * k};
-  b[kPartRForearm] = {at(kRElbow), at(kRHand), 0.04 * k};
+  b[kPartRUpperArm] = {at(kRShoulder), at(kRElbow), upper_arm_radius(s)};
+  b[kPartRForearm] = {at(kRElbow), at(kRHand), forearm_radius(s)};
   b[kPartRHand] = {at(kRHand), at(kRHand), hand_radius(s)};
   b[kPartLThigh] = {at(kLHip), at(kLKnee), 0.08 * k};
   b[kPartLShank] = {at(kLKnee), at(kLAnkle), 0.055 * k};

@@ -42,6 +42,8 @@ using Body = std::array<Capsule, kBodyPartCount>;
 Body body_capsules(const Skeleton& skeleton, const std::array<Transform, kJointCount>& world);
 double waist_radius(const Skeleton& skeleton);
 double hand_radius(const Skeleton& skeleton);
+double upper_arm_radius(const Skeleton& skeleton);
+double forearm_radius(const Skeleton& skeleton);
 
 // Distance between the surfaces (negative when they overlap: minus the depth).
 double capsule_distance(const Capsule& p, const Capsule& q);

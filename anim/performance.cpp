@@ -508,6 +508,36 @@ Vec3 clear_of(const Body& other, double hand_r, Vec3 p) {
   return p;
 }
 
+// Elbow guard: where the tail's upper arm or forearm (the hand is clear_of's) comes within
+// 2 kArmClear of the head dancer's capsules, the elbow turns about the shoulder-hand axis by
+// the shortfall (smax(2 kArmClear - d, 0), width kArmClear) over the distance's rate of change
+// with the turn (a finite difference, regularised), two fixed rounds: the arm swings round the
+// waist instead of through it.
+constexpr double kArmClear = 0.004;
+Vec3 clear_arm(const Skeleton& tail, const Body& other, Vec3 shoulder, Vec3 hand, Vec3 pole) {
+  const Vec3 axis = normalize(hand - shoulder, {0.0, 0.0, -1.0});
+  auto clearance = [&](Vec3 p) {
+    const TwoBoneSolution arm =
+        solve_two_bone(shoulder, hand, tail.upper_arm(), tail.forearm(), p, -1.0);
+    const Capsule upper{shoulder, arm.middle, upper_arm_radius(tail)};
+    const Capsule fore{arm.middle, arm.end, forearm_radius(tail)};
+    double d = kInf;
+    for (const Capsule& c : other)
+      d = std::min({d, capsule_distance(upper, c), capsule_distance(fore, c)});
+    return d;
+  };
+  for (int round = 0; round < 2; ++round) {
+    const double d = clearance(pole);
+    const double shortfall = smooth_max(2.0 * kArmClear - d, 0.0, kArmClear);
+    if (shortfall == 0.0) break;
+    const double slope =
+        (clearance(rotate(axis_angle(axis, kSwivelProbe), pole)) - d) / kSwivelProbe;
+    const double turn = std::clamp(shortfall * slope / (slope * slope + 1e-4), -0.5, 0.5);
+    pole = rotate(axis_angle(axis, turn), pole);
+  }
+  return pole;
+}
+
 // Arms of the tail dancer towards the grips (kept within reach and clear of the head dancer);
 // elbows down and out.
 void tail_arm_targets(const Skeleton& tail, const KeyPosture& k, const std::array<Vec3, 2>& grips,
@@ -522,7 +552,8 @@ void tail_arm_targets(const Skeleton& tail, const KeyPosture& k, const std::arra
     t.hand[side] = grips[side];
     gap = std::max(gap, soft_reach(shoulder, tail.arm(), t.hand[side]));
     t.hand[side] = clear_of(head_body, hand_r, t.hand[side]);
-    t.elbow_pole[side] = Vec3{0.0, 0.0, -1.0} + (side == 0 ? 0.6 : -0.6) * left;
+    t.elbow_pole[side] = clear_arm(tail, head_body, shoulder, t.hand[side],
+                                   Vec3{0.0, 0.0, -1.0} + (side == 0 ? 0.6 : -0.6) * left);
   }
 }
 
