@@ -6,6 +6,7 @@ add_library(liondance_anim
   rhythm.cpp
   body.cpp
   performance.cpp
+  rehearsal.cpp
   quality.cpp
   # Assets, skinning and export (see docs/anim.md, "Assets, skinning and export").
   asset_generator.cpp

@@ -18,6 +18,7 @@
 #include "anim/lion_rig.h"
 #include "anim/performance.h"
 #include "anim/quality.h"
+#include "anim/rehearsal.h"
 #include "anim/shot_export.h"
 #include "anim/skinning.h"
 #include "cli/commands.h"
@@ -206,8 +207,9 @@ int run_animate(const AnimateArgs& args) {
   const shot::PlannerInput& input = shot.planner;
   planner::Plan plan;
   try {
+    // Planned and rehearsed as render does it (pipeline/plan_cache.h): the same footsteps.
     planner::Planner planner(input.piles, input.limits, input.costs);
-    plan = planner.plan(input.start, input.goal);
+    plan = anim::rehearse(planner, input.start, input.goal, {}, shot.animation.rhythm).plan;
   } catch (const std::invalid_argument& e) {
     return bad_input(shot.file + ": " + e.what());
   }

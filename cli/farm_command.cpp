@@ -398,7 +398,8 @@ int run_resubmit(const SubmitArgs& a) {
 
   // The plan is cached where the tasks look (again, should the cache have been cleared).
   try {
-    pipeline::cached_plan(shot->planner, pipeline::cache_folder(state.pattern, state.shot));
+    pipeline::cached_plan(shot->planner, shot->animation.rhythm,
+                          pipeline::cache_folder(state.pattern, state.shot));
   } catch (const std::exception& e) {
     return bad_input(shot->file + ": " + e.what());
   }

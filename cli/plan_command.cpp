@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/rehearsal.h"
 #include "cli/commands.h"
 #include "cli/number_arg.h"
 #include "core/atomic_file.h"
@@ -35,6 +36,7 @@ struct PlanArgs {
   std::string algorithm;
   double weight = 0.0;
   std::string max_expansions;
+  bool no_rehearsal = false;
   CLI::Option* algorithm_option = nullptr;
   CLI::Option* weight_option = nullptr;
   CLI::Option* max_expansions_option = nullptr;
@@ -44,7 +46,8 @@ ordered_json configuration_json(const planner::Configuration& q) {
   return ordered_json::array({q[0], q[1], q[2], q[3]});
 }
 
-ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file) {
+ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
+                       const anim::Rehearsal* rehearsal) {
   ordered_json j;
   j["status"] = planner::status_name(plan.status);
   j["algorithm"] = planner::algorithm_name(plan.algorithm);
@@ -67,6 +70,12 @@ ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file) 
   j["expanded"] = plan.expanded;
   j["generated"] = plan.generated;
   j["seconds"] = plan.seconds;
+  if (rehearsal)
+    j["rehearsal"] = {{"replans", rehearsal->rounds},
+                      {"avoided_steps", rehearsal->avoided.size()},
+                      {"unavoidable_steps", rehearsal->unavoidable.size()},
+                      {"first_faulty_samples", rehearsal->first_faulty_samples},
+                      {"faulty_samples", rehearsal->faulty_samples}};
   j["shot"] = shot_file;
   return j;
 }
@@ -152,15 +161,22 @@ int run_plan(const PlanArgs& args) {
   const shot::PlannerInput& input = shot.planner;
 
   planner::Plan plan;
+  std::optional<anim::Rehearsal> rehearsal;
   try {
     planner::Planner planner(input.piles, input.limits, input.costs);
-    plan = planner.plan(input.start, input.goal, options);
+    if (args.no_rehearsal) {
+      plan = planner.plan(input.start, input.goal, options);
+    } else {
+      rehearsal = anim::rehearse(planner, input.start, input.goal, options, shot.animation.rhythm);
+      plan = rehearsal->plan;
+    }
   } catch (const std::invalid_argument& e) {
     // The planner rejects inputs the shot reader cannot judge alone (e.g. field size).
     return bad_input(shot.file + ": " + e.what());
   }
 
-  const std::string text = format_json(plan_json(plan, shot.file));
+  const std::string text =
+      format_json(plan_json(plan, shot.file, rehearsal ? &*rehearsal : nullptr));
   if (!args.output.empty()) write_file_atomically(args.output, text);
   if (!args.svg.empty()) {
     std::vector<planner::Configuration> drawn;
@@ -180,8 +196,16 @@ int run_plan(const PlanArgs& args) {
                              plan.configurations.empty() ? 0 : plan.configurations.size() - 1,
                              plan.cost, planner::algorithm_name(plan.algorithm));
     if (std::isfinite(plan.bound)) std::cout << fmt::format(", within {:g}x optimal", plan.bound);
-    std::cout << fmt::format("), expanded {}, generated {}, {:.3f} ms\n", plan.expanded,
+    std::cout << fmt::format("), expanded {}, generated {}, {:.3f} ms", plan.expanded,
                              plan.generated, 1e3 * plan.seconds);
+    if (rehearsal && rehearsal->rounds == 0 && rehearsal->faulty_samples == 0)
+      std::cout << "; rehearsed: performs cleanly";
+    else if (rehearsal)
+      std::cout << fmt::format(
+          "; rehearsed: {} replans round {} steps, {} faulty samples left (of {})",
+          rehearsal->rounds, rehearsal->avoided.size(), rehearsal->faulty_samples,
+          rehearsal->first_faulty_samples);
+    std::cout << "\n";
   } else {
     std::cout << fmt::format("{}: {} ({}), expanded {}, generated {}, {:.3f} ms\n", shot.file,
                              planner::status_name(plan.status),
@@ -215,6 +239,9 @@ Runner add_plan_command(CLI::App& app) {
       "--weight", args->weight,
       fmt::format("Weighted A*: cost within this factor of the optimum, >= 1 (default {:g})",
                   defaults.weight));
+  sub->add_flag("--no-rehearsal", args->no_rehearsal,
+                "The planner's own plan, not rehearsed by the animator (animate and render use "
+                "the rehearsed one)");
   args->max_expansions_option =
       sub->add_option("--max-expansions", args->max_expansions,
                       fmt::format("Give up after expanding this many configurations (default {})",

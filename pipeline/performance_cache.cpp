@@ -30,17 +30,8 @@ bool read_double(std::istream& in, double& x) {
 }
 
 std::string performance_key(const shot::Shot& shot) {
-  std::string text = plan_key(shot.planner);
-  const anim::Rhythm& r = shot.animation.rhythm;
-  for (double x : {r.bpm, r.beats_per_step, r.exaggeration, r.anticipation, r.settle,
-                   r.lead_in_beats, r.hold_beats})
-    text += " " + hex(x);
-  struct stat st {};
-  if (stat("/proc/self/exe", &st) == 0)
-    text += " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
-            std::to_string(st.st_mtim.tv_nsec);
   Fnv1a h;
-  h.add(text);
+  h.add(animation_key_text(shot.planner, shot.animation.rhythm));
   return h.hex();
 }
 

@@ -1,5 +1,7 @@
 #include "pipeline/plan_cache.h"
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -13,6 +15,13 @@ namespace {
 
 // Bump when the planner's results change for the same input.
 constexpr const char* kPlannerRevision = "planner-1";
+constexpr const char* kRehearsalRevision = "rehearsal-1";
+
+std::string hex(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a", x);
+  return buf;
+}
 
 bool read_cache(const std::filesystem::path& file, const std::string& key,
                 const shot::PlannerInput& input, planner::Plan& plan) {
@@ -48,8 +57,23 @@ std::string plan_key(const shot::PlannerInput& input) {
   return h.hex();
 }
 
-CachedPlan cached_plan(const shot::PlannerInput& input, const std::filesystem::path& dir) {
-  const std::string key = plan_key(input);
+std::string animation_key_text(const shot::PlannerInput& input, const anim::Rhythm& rhythm) {
+  std::string text = plan_key(input);
+  for (double x : {rhythm.bpm, rhythm.beats_per_step, rhythm.exaggeration, rhythm.anticipation,
+                   rhythm.settle, rhythm.lead_in_beats, rhythm.hold_beats})
+    text += " " + hex(x);
+  struct stat st {};
+  if (stat("/proc/self/exe", &st) == 0)
+    text += " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+            std::to_string(st.st_mtim.tv_nsec);
+  return text;
+}
+
+CachedPlan cached_plan(const shot::PlannerInput& input, const anim::Rhythm& rhythm,
+                       const std::filesystem::path& dir) {
+  Fnv1a h;
+  h.add(animation_key_text(input, rhythm) + " " + kRehearsalRevision);
+  const std::string key = h.hex();
   CachedPlan out;
   out.file = dir / ("plan-" + key + ".txt");
   if (read_cache(out.file, key, input, out.plan)) {
@@ -57,7 +81,9 @@ CachedPlan cached_plan(const shot::PlannerInput& input, const std::filesystem::p
     return out;
   }
   planner::Planner planner(input.piles, input.limits, input.costs);
-  out.plan = planner.plan(input.start, input.goal);
+  const anim::Rehearsal rehearsal = anim::rehearse(planner, input.start, input.goal, {}, rhythm);
+  out.plan = rehearsal.plan;
+  out.rehearsal_rounds = rehearsal.rounds;
   if (out.plan.status != planner::PlanStatus::kFound) return out;
   std::ostringstream text;
   text << "liondance-plan " << key << " " << out.plan.configurations.size() << " ";

@@ -1,11 +1,14 @@
 #pragma once
-// The shot's plan, computed once and kept in a file keyed by a hash of everything the plan
-// depends on (piles, start, goal, limits, costs, planner version), so that every frame of a
-// range, and every farm task, animates the same footsteps without planning again.
+// The shot's plan, computed once (planned and rehearsed by the animator, anim/rehearsal.h) and
+// kept in a file keyed by a hash of everything the plan depends on (piles, start, goal,
+// limits, costs, planner version; the rhythm and this binary, for the rehearsal), so that
+// every frame of a range, and every farm task, animates the same footsteps without planning
+// again.
 
 #include <filesystem>
 #include <string>
 
+#include "anim/rehearsal.h"
 #include "planner/search.h"
 #include "shot/shot.h"
 
@@ -14,15 +17,22 @@ namespace liondance::pipeline {
 // FNV-1a 64 of the planner input as planner_input_json writes it (exact doubles), hex.
 std::string plan_key(const shot::PlannerInput& input);
 
+// plan_key plus what the rehearsal and the animation depend on besides: the rhythm (exact
+// doubles) and this binary (its size and modification time: a rebuilt animator may perform
+// differently). Not hashed: the caches hash it with what else they hold.
+std::string animation_key_text(const shot::PlannerInput& input, const anim::Rhythm& rhythm);
+
 struct CachedPlan {
   planner::Plan plan;
   std::filesystem::path file;  // where it is cached
   bool from_cache = false;     // read back (true) or planned now (false)
+  int rehearsal_rounds = 0;    // replans the rehearsal made (planned now only)
 };
 
-// Reads `dir`/plan-<key>.txt when it is there and well formed, else plans and writes it
-// (atomically). A corrupt cache file is replaced, never trusted. Throws
+// Reads `dir`/plan-<key>.txt when it is there and well formed, else plans, rehearses and
+// writes it (atomically). A corrupt cache file is replaced, never trusted. Throws
 // std::invalid_argument for an unusable planner input.
-CachedPlan cached_plan(const shot::PlannerInput& input, const std::filesystem::path& dir);
+CachedPlan cached_plan(const shot::PlannerInput& input, const anim::Rhythm& rhythm,
+                       const std::filesystem::path& dir);
 
 }  // namespace liondance::pipeline

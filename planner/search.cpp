@@ -237,13 +237,14 @@ struct Planner::Impl {
     return path;
   }
 
-  Plan search(const Configuration& start, const Configuration& goal, const SearchOptions& o);
+  Plan search(const Configuration& start, const Configuration& goal, const SearchOptions& o,
+              const std::vector<Step>& avoid);
   std::string unreachable_leg(const Configuration& start, const Configuration& goal) const;
   std::string blocked_from(const Configuration& q, const Configuration& goal) const;
 };
 
 Plan Planner::Impl::search(const Configuration& start, const Configuration& goal,
-                           const SearchOptions& options) {
+                           const SearchOptions& options, const std::vector<Step>& avoid) {
   Plan plan;
   plan.algorithm = options.algorithm;
   const bool greedy = options.algorithm == Algorithm::kBestFirst;
@@ -252,6 +253,11 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
   const Piles& piles = field.piles();
   const Limits& limits = field.limits();
   const std::uint64_t goal_key = goal.key();
+
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> avoid_steps;  // sorted keys
+  for (const auto& [from, to] : avoid)
+    avoid_steps.push_back({from.key(), to.key()});
+  std::sort(avoid_steps.begin(), avoid_steps.end());
 
   reset();
   std::uint32_t root = add_node(start.key(), kNone, 0.0, heuristic(start));
@@ -307,6 +313,9 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
         next[leg] = to;
         if (std::isinf(to_goal[leg][to]) || !is_legal(piles, limits, next)) continue;
         const std::uint64_t key = next.key();
+        if (!avoid_steps.empty() &&
+            std::binary_search(avoid_steps.begin(), avoid_steps.end(), std::pair{keys[n], key}))
+          continue;
         const double cost = gn + move_cost(q[leg], to, next);
         std::uint32_t* slot = table.find_or_insert(key, std::uint32_t(keys.size()), inserted, keys);
         std::uint32_t m;
@@ -432,7 +441,7 @@ double Planner::heuristic(const Configuration& q, const Configuration& goal) con
 }
 
 Plan Planner::plan(const Configuration& start, const Configuration& goal,
-                   const SearchOptions& options) {
+                   const SearchOptions& options, const std::vector<Step>& avoid) {
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](Plan p) {
     p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -463,7 +472,7 @@ Plan Planner::plan(const Configuration& start, const Configuration& goal,
     refused.reason = why;
     return finish(refused);
   }
-  return finish(impl_->search(start, goal, options));
+  return finish(impl_->search(start, goal, options, avoid));
 }
 
 }  // namespace liondance::planner

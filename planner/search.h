@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/configuration.h"
@@ -31,6 +32,9 @@ struct SearchOptions {
 
 enum class PlanStatus { kFound, kNoPath, kGaveUp };
 const char* status_name(PlanStatus s);  // "found", "no_path", "gave_up"
+
+// A step from one configuration to the next.
+using Step = std::pair<Configuration, Configuration>;
 
 struct Footstep {
   int leg;
@@ -62,8 +66,10 @@ class Planner {
   Planner& operator=(Planner&&) noexcept;
 
   // Reuses internal buffers between calls: keep one Planner to plan many times on a field.
+  // `avoid`: steps the plan must not take, legal ones another stage cannot use (the animator's
+  // rehearsal, anim/rehearsal.h, asks for those it cannot perform cleanly).
   Plan plan(const Configuration& start, const Configuration& goal,
-            const SearchOptions& options = {});
+            const SearchOptions& options = {}, const std::vector<Step>& avoid = {});
 
   const Field& field() const;
   const CostWeights& costs() const;

@@ -1,7 +1,7 @@
 liondance_test(anim_test SOURCES asset_io_test.cpp skeleton_test.cpp ik_test.cpp quality_test.cpp performance_test.cpp
   # Assets, skinning and export.
   asset_generator_test.cpp character_test.cpp costume_stretch_test.cpp gltf_io_test.cpp
-  shot_animation_test.cpp skinning_test.cpp default_shot_test.cpp
+  shot_animation_test.cpp skinning_test.cpp default_shot_test.cpp rehearsal_test.cpp
   LIBS liondance::anim liondance::shot TinyGLTF::TinyGLTF)
 
 # The exported shot must pass the Khronos glTF validator (scripts/install-deps installs it under

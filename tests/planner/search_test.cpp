@@ -390,3 +390,38 @@ TEST(Search, SamePlanEveryTimeAndFromAReusedPlanner) {
     EXPECT_EQ(a.expanded, c.expanded);
   }
 }
+
+// Steps another stage asks to avoid are never taken: the plan goes round them at a cost no
+// lower than before, and a step every plan needs leaves no path.
+TEST(Search, AvoidedStepsAreNeverTaken) {
+  lp::Piles piles = lane(10);
+  lp::Planner planner(piles, {});
+  const lp::Configuration start{{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}};
+  const lp::Configuration goal{{at(9, 0), at(9, 2), at(7, 0), at(7, 2)}};
+  const lp::Plan first = planner.plan(start, goal, {lp::Algorithm::kAStar});
+  ASSERT_EQ(first.status, lp::PlanStatus::kFound);
+  ASSERT_GE(first.configurations.size(), 4u);
+  std::vector<lp::Step> avoid;
+  for (std::size_t i : {std::size_t(1), first.configurations.size() / 2})
+    avoid.push_back({first.configurations[i], first.configurations[i + 1]});
+  const lp::Plan round = planner.plan(start, goal, {lp::Algorithm::kAStar}, avoid);
+  ASSERT_EQ(round.status, lp::PlanStatus::kFound);
+  for (std::size_t i = 0; i + 1 < round.configurations.size(); ++i)
+    for (const lp::Step& s : avoid)
+      EXPECT_FALSE(round.configurations[i] == s.first && round.configurations[i + 1] == s.second)
+          << "step " << i << " was to be avoided";
+  EXPECT_GE(round.cost, first.cost - 1e-12) << "A* was optimal before";
+  EXPECT_EQ(planner.plan(start, goal, {lp::Algorithm::kAStar}).configurations, first.configurations)
+      << "nothing of the avoided steps stays with the planner";
+
+  // Every step out of the start avoided: no path.
+  std::vector<lp::Step> all;
+  for (int leg = 0; leg < lp::kLegCount; ++leg)
+    for (lp::PileIndex to = 0; to < piles.size(); ++to) {
+      lp::Configuration next = start;
+      next[leg] = to;
+      if (next != start) all.push_back({start, next});
+    }
+  EXPECT_EQ(planner.plan(start, goal, {lp::Algorithm::kAStar}, all).status,
+            lp::PlanStatus::kNoPath);
+}

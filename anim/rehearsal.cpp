@@ -1,0 +1,99 @@
+// Rehearsal: perform, find the faulty steps, replan round them.
+
+#include "anim/rehearsal.h"
+
+#include <algorithm>
+
+#include "anim/body.h"
+#include "anim/performance.h"
+#include "anim/skeleton.h"
+
+namespace liondance::anim {
+
+std::vector<StepFaults> rehearsal_faults(const planner::Piles& piles,
+                                         const std::vector<planner::Configuration>& plan,
+                                         const Rhythm& rhythm, double rate) {
+  std::vector<StepFaults> out;
+  if (plan.size() < 2) return out;
+  const Performance performance(piles, plan, rhythm);
+  const int samples = int(performance.duration() * rate);
+  std::size_t step = 0;
+  for (int i = 0; i <= samples; ++i) {
+    const double t = i / rate;
+    const DancerPoses p = performance.pose_at(t);
+    bool faulty = p.unreached > 0 || !check_limits(p.pose[kHeadDancer]).empty() ||
+                  !check_limits(p.pose[kTailDancer]).empty();
+    if (!faulty) {
+      const Body head = body_capsules(performance.skeleton(kHeadDancer), p.world[kHeadDancer]);
+      const Body tail = body_capsules(performance.skeleton(kTailDancer), p.world[kTailDancer]);
+      faulty = body_distance(head, tail).distance < 0.0;
+    }
+    if (!faulty) continue;
+    while (step + 1 < performance.steps() && performance.step_begin(step + 1) <= t)
+      ++step;
+    if (out.empty() || out.back().step != step) out.push_back({step, 0});
+    ++out.back().samples;
+  }
+  return out;
+}
+
+namespace {
+
+int total(const std::vector<StepFaults>& faults) {
+  int n = 0;
+  for (const StepFaults& f : faults)
+    n += f.samples;
+  return n;
+}
+
+}  // namespace
+
+Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& start,
+                   const planner::Configuration& goal, const planner::SearchOptions& search,
+                   const Rhythm& rhythm, const RehearsalOptions& options) {
+  using planner::Step;
+  const planner::Piles& piles = planner.field().piles();
+  Rehearsal r;
+  r.plan = planner.plan(start, goal, search);
+  if (r.plan.status != planner::PlanStatus::kFound) return r;
+  std::vector<StepFaults> faults =
+      rehearsal_faults(piles, r.plan.configurations, rhythm, options.rate);
+  r.faulty_samples = r.first_faulty_samples = total(faults);
+
+  std::vector<Step> tried;  // the steps avoided so far
+  planner::Plan latest = r.plan;
+  while (!faults.empty() && r.rounds < options.max_rounds) {
+    std::vector<Step> fresh;
+    for (const StepFaults& f : faults) {
+      const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
+      if (std::find(r.unavoidable.begin(), r.unavoidable.end(), s) == r.unavoidable.end())
+        fresh.push_back(s);
+    }
+    if (fresh.empty()) break;
+    ++r.rounds;
+    std::vector<Step> next = tried;
+    next.insert(next.end(), fresh.begin(), fresh.end());
+    planner::Plan plan = planner.plan(start, goal, search, next);
+    if (plan.status != planner::PlanStatus::kFound) {
+      next = tried;
+      next.push_back(fresh.front());
+      plan = planner.plan(start, goal, search, next);
+      if (plan.status != planner::PlanStatus::kFound) {
+        r.unavoidable.push_back(fresh.front());
+        continue;
+      }
+      fresh.resize(1);
+    }
+    tried = next;
+    r.avoided.insert(r.avoided.end(), fresh.begin(), fresh.end());
+    latest = plan;
+    faults = rehearsal_faults(piles, latest.configurations, rhythm, options.rate);
+    if (total(faults) < r.faulty_samples) {
+      r.faulty_samples = total(faults);
+      r.plan = latest;
+    }
+  }
+  return r;
+}
+
+}  // namespace liondance::anim

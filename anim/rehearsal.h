@@ -1,0 +1,52 @@
+#pragma once
+// Rehearsal: the animator performs a plan before it is used and asks the planner to go round
+// the steps it cannot perform cleanly (a joint past its limit, a limb out of reach, the
+// dancers' bodies touching), then performs the new plan, for a few rounds. The planner's
+// legality conditions cannot see these: they depend on the whole posture, not on the piles
+// alone. docs/anim.md, "Rehearsal".
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "anim/rhythm.h"
+#include "planner/search.h"
+
+namespace liondance::anim {
+
+struct RehearsalOptions {
+  int max_rounds = 12;  // replans at most
+  double rate = 96.0;   // samples per second (the quality report's 24 fps x 4)
+};
+
+struct Rehearsal {
+  // The plan to animate: the planner's own when it performs cleanly, else the replanned one
+  // with the fewest faulty samples (the planner's own on ties). Its status is the planner's
+  // first answer's when that found no plan.
+  planner::Plan plan;
+  int rounds = 0;  // replans made
+  // The steps the planner was asked to go round, and those it could not (no plan without).
+  std::vector<planner::Step> avoided;
+  std::vector<planner::Step> unavoidable;
+  int faulty_samples = 0;        // of `plan`, at `rate`
+  int first_faulty_samples = 0;  // of the planner's own plan
+};
+
+// A step's faults, as rehearse counts them: one entry per step with at least one faulty sample.
+struct StepFaults {
+  std::size_t step = 0;  // configurations[step] -> configurations[step + 1]
+  int samples = 0;
+};
+std::vector<StepFaults> rehearsal_faults(const planner::Piles& piles,
+                                         const std::vector<planner::Configuration>& plan,
+                                         const Rhythm& rhythm, double rate);
+
+// Each round, the faulty steps of the latest plan (not known unavoidable) join the avoided
+// steps and the planner plans again; when that finds no path, only the first of them joins,
+// and when even that fails, that step is unavoidable. Stops when a plan performs cleanly, when
+// no avoidable faulty step is left, or after max_rounds. Deterministic.
+Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& start,
+                   const planner::Configuration& goal, const planner::SearchOptions& search,
+                   const Rhythm& rhythm, const RehearsalOptions& options = {});
+
+}  // namespace liondance::anim

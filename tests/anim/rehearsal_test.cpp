@@ -1,0 +1,76 @@
+// Rehearsal: plans the animator cannot perform cleanly are replanned round their faulty steps;
+// clean plans are left alone.
+
+#include "anim/rehearsal.h"
+
+#include <gtest/gtest.h>
+
+#include "anim/performance.h"
+#include "anim/quality.h"
+#include "planner/layout.h"
+
+namespace liondance::anim {
+namespace {
+
+struct Rehearsed {
+  planner::Layout layout;
+  planner::Plan own;  // the planner's plan
+  Rehearsal rehearsal;
+};
+
+Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed) {
+  Rehearsed r;
+  r.layout = planner::generate_layout({kind, 0, seed, 0});
+  planner::Planner planner(r.layout.piles, planner::Limits{});
+  r.own = planner.plan(r.layout.start, r.layout.goal);
+  r.rehearsal = rehearse(planner, r.layout.start, r.layout.goal, {}, {});
+  return r;
+}
+
+TEST(Rehearsal, ACleanPlanIsKept) {
+  const Rehearsed r = rehearsed(planner::LayoutKind::kQuincunx, 2);
+  ASSERT_EQ(r.own.status, planner::PlanStatus::kFound);
+  EXPECT_EQ(r.rehearsal.rounds, 0);
+  EXPECT_EQ(r.rehearsal.first_faulty_samples, 0);
+  EXPECT_TRUE(r.rehearsal.avoided.empty());
+  EXPECT_EQ(r.rehearsal.plan.configurations, r.own.configurations);
+}
+
+// Competition seed 8 (an ankle past its twist range at a lift-off) and quincunx seed 10 (an
+// ankle rolled past its range): the planner's own plans have faulty samples, the rehearsed
+// ones meet every bar.
+TEST(Rehearsal, FaultyStepsAreReplannedRound) {
+  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(8)},
+                            std::pair{planner::LayoutKind::kQuincunx, std::uint64_t(10)}}) {
+    const Rehearsed r = rehearsed(kind, seed);
+    const std::string name = std::string(planner::layout_name(kind)) + " " + std::to_string(seed);
+    ASSERT_EQ(r.own.status, planner::PlanStatus::kFound) << name;
+    const std::vector<StepFaults> own_faults =
+        rehearsal_faults(r.layout.piles, r.own.configurations, {}, 96.0);
+    ASSERT_FALSE(own_faults.empty()) << name << ": the planner's own plan performs cleanly now";
+    EXPECT_GT(r.rehearsal.first_faulty_samples, 0) << name;
+    EXPECT_GE(r.rehearsal.rounds, 1) << name;
+    EXPECT_FALSE(r.rehearsal.avoided.empty()) << name;
+    EXPECT_EQ(r.rehearsal.faulty_samples, 0) << name;
+    const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
+    EXPECT_NE(plan, r.own.configurations) << name;
+    EXPECT_EQ(plan.front(), r.layout.start) << name;
+    EXPECT_EQ(plan.back(), r.layout.goal) << name;
+    for (std::size_t i = 0; i + 1 < plan.size(); ++i)
+      for (const planner::Step& s : r.rehearsal.avoided)
+        EXPECT_FALSE(plan[i] == s.first && plan[i + 1] == s.second) << name << " step " << i;
+
+    const QualityReport q = measure_quality(Performance(r.layout.piles, plan));
+    EXPECT_LE(q.planted_slide_mm, 1.0) << name;
+    EXPECT_LE(q.penetration_mm, 1.0) << name;
+    EXPECT_EQ(q.ik_failures, 0) << name;
+    EXPECT_EQ(q.limit_violations, 0) << name << " " << q.worst_limit_dof;
+    EXPECT_GE(q.min_body_distance_m, 0.0) << name;
+
+    // Deterministic: the same replans again.
+    EXPECT_EQ(rehearsed(kind, seed).rehearsal.plan.configurations, plan) << name;
+  }
+}
+
+}  // namespace
+}  // namespace liondance::anim
