@@ -1069,7 +1069,7 @@ void Performance::build_keys() {
       double best = kInf;
       KeyPosture chosen = keys_[i][kTailDancer];
       for (int b = 0; b <= 2; ++b)
-        for (double shift : {0.0, -0.1, -0.2, 0.1})
+        for (double shift : {0.0, -0.1, -0.2, 0.1, 0.2, 0.3})
           for (double dip : {0.0, 0.05, 0.1}) {
             const double bend = (20.0 + 20.0 * b) * kDegree;
             keys_[i][kTailDancer] = trunk(i, kTailDancer, bend, shift * tk, dip * tk);

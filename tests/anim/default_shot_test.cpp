@@ -31,11 +31,11 @@ TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
   EXPECT_EQ(r.ik_failures, 0);
   EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
   EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
-  // Measured 29 % (77 % with the old [0.7, 1.6] m and a start two rows apart); the gaps left
-  // (<= 0.26 m) are in the steps that stretch the lion to 1.0-1.2 m with the head dancer
-  // 0.2-0.45 m higher, or that go into and out of stances with it 0.1-0.4 m lower.
-  EXPECT_LE(r.grip_off_fraction, 0.35);
-  EXPECT_LE(r.max_grip_gap_mm, 300.0);
+  // Measured 22.5 % (77 % with the old [0.7, 1.6] m and a start two rows apart); the gaps left
+  // (<= 0.21 m) are mostly in the steps where the head dancer stands 0.1-0.4 m lower, the
+  // rest in those with it about 0.3 m higher.
+  EXPECT_LE(r.grip_off_fraction, 0.30);
+  EXPECT_LE(r.max_grip_gap_mm, 250.0);
 }
 
 }  // namespace

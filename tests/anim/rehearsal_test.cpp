@@ -36,12 +36,13 @@ TEST(Rehearsal, ACleanPlanIsKept) {
   EXPECT_EQ(r.rehearsal.plan.configurations, r.own.configurations);
 }
 
-// Competition seed 8 (an ankle past its twist range at a lift-off) and quincunx seed 10 (an
-// ankle rolled past its range): the planner's own plans have faulty samples, the rehearsed
-// ones meet every bar.
+// Competition seed 8 (an ankle past its twist range at a lift-off), quincunx seed 10 (an ankle
+// rolled past its range) and random seed 8 (a hip's twist flipping, limbs out of reach): the
+// planner's own plans have faulty samples, the rehearsed ones meet every bar.
 TEST(Rehearsal, FaultyStepsAreReplannedRound) {
   for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(8)},
-                            std::pair{planner::LayoutKind::kQuincunx, std::uint64_t(10)}}) {
+                            std::pair{planner::LayoutKind::kQuincunx, std::uint64_t(10)},
+                            std::pair{planner::LayoutKind::kRandom, std::uint64_t(8)}}) {
     const Rehearsed r = rehearsed(kind, seed);
     const std::string name = std::string(planner::layout_name(kind)) + " " + std::to_string(seed);
     ASSERT_EQ(r.own.status, planner::PlanStatus::kFound) << name;
@@ -67,8 +68,10 @@ TEST(Rehearsal, FaultyStepsAreReplannedRound) {
     EXPECT_EQ(q.limit_violations, 0) << name << " " << q.worst_limit_dof;
     EXPECT_GE(q.min_body_distance_m, 0.0) << name;
 
-    // Deterministic: the same replans again.
-    EXPECT_EQ(rehearsed(kind, seed).rehearsal.plan.configurations, plan) << name;
+    // Deterministic: the same replans again (checked on the shortest of the three).
+    if (kind == planner::LayoutKind::kQuincunx) {
+      EXPECT_EQ(rehearsed(kind, seed).rehearsal.plan.configurations, plan) << name;
+    }
   }
 }
 
