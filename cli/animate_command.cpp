@@ -206,10 +206,12 @@ int run_animate(const AnimateArgs& args) {
   // Plan the footsteps.
   const shot::PlannerInput& input = shot.planner;
   planner::Plan plan;
+  anim::Rehearsal rehearsal;
   try {
     // Planned and rehearsed as render does it (pipeline/plan_cache.h): the same footsteps.
     planner::Planner planner(input.piles, input.limits, input.costs);
-    plan = anim::rehearse(planner, input.start, input.goal, {}, shot.animation.rhythm).plan;
+    rehearsal = anim::rehearse(planner, input.start, input.goal, {}, shot.animation.rhythm);
+    plan = rehearsal.plan;
   } catch (const std::invalid_argument& e) {
     return bad_input(shot.file + ": " + e.what());
   }
@@ -257,6 +259,11 @@ int run_animate(const AnimateArgs& args) {
                              performance->frame_count(fps), fps);
     if (!args.glb.empty()) std::cout << ", glTF " << args.glb;
     if (!args.contact_sheet.empty()) std::cout << ", contact sheet " << args.contact_sheet;
+    if (rehearsal.rounds > 0)
+      std::cout << fmt::format("; rehearsed: {} replan{} round {} step{}, {} faulty samples left",
+                               rehearsal.rounds, rehearsal.rounds == 1 ? "" : "s",
+                               rehearsal.avoided.size(), rehearsal.avoided.size() == 1 ? "" : "s",
+                               rehearsal.faulty_samples);
     std::cout << "\n";
   }
   return kExitOk;

@@ -202,8 +202,9 @@ int run_plan(const PlanArgs& args) {
       std::cout << "; rehearsed: performs cleanly";
     else if (rehearsal)
       std::cout << fmt::format(
-          "; rehearsed: {} replans round {} steps, {} faulty samples left (of {})",
-          rehearsal->rounds, rehearsal->avoided.size(), rehearsal->faulty_samples,
+          "; rehearsed: {} replan{} round {} step{}, {} faulty samples left (of {})",
+          rehearsal->rounds, rehearsal->rounds == 1 ? "" : "s", rehearsal->avoided.size(),
+          rehearsal->avoided.size() == 1 ? "" : "s", rehearsal->faulty_samples,
           rehearsal->first_faulty_samples);
     std::cout << "\n";
   } else {

@@ -312,6 +312,36 @@ TEST(CliPiles, GeneratedGridIsPlannable) {
   EXPECT_EQ(read_file(dir / "x.json"), read_file(dir / "y.json"));
 }
 
+// `plan` rehearses by default: on quincunx seed 10 the animator cannot perform one of the
+// planner's steps cleanly, so the plan printed is replanned round it (what animate and render
+// use); --no-rehearsal prints the planner's own.
+TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
+  TempDir dir;
+  Result r = run(dir.path(), {"piles", "--layout", "quincunx", "--seed", "10", "-o", "q.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  r = run(dir.path(), {"plan", "q.json", "--json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const json rehearsed = json::parse(r.out);
+  ASSERT_TRUE(rehearsed.contains("rehearsal")) << r.out;
+  EXPECT_GE(rehearsed.at("rehearsal").at("replans").get<int>(), 1) << r.out;
+  EXPECT_GT(rehearsed.at("rehearsal").at("first_faulty_samples").get<int>(), 0) << r.out;
+  EXPECT_EQ(rehearsed.at("rehearsal").at("faulty_samples").get<int>(), 0) << r.out;
+
+  r = run(dir.path(), {"plan", "q.json", "--json", "--no-rehearsal"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const json own = json::parse(r.out);
+  EXPECT_FALSE(own.contains("rehearsal")) << r.out;
+  EXPECT_NE(own.at("configurations"), rehearsed.at("configurations"));
+
+  r = run(dir.path(), {"plan", "q.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 1 step, 0 faulty samples left"))
+      << describe(r);
+  r = run(dir.path(), {"animate", "q.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan")) << describe(r);
+}
+
 TEST(CliPiles, DefaultLayoutIsCompetition) {
   TempDir dir;
   Result r = run(dir.path(), {"piles", "-o", "c.json"});
