@@ -122,11 +122,11 @@ double smooth5_inverse(double y) {
   return 0.5 * (lo + hi);
 }
 
-// x kept inside the middle 90% of [r.min, r.max]: unchanged up to 80% of that half-width,
-// then approaching its edge asymptotically (C1). A locked range [m, m] gives m.
-constexpr double kSwivelProbe = 1e-3;               // radians, for the abduction guard's rate
+constexpr double kSwivelProbe = 1e-3;               // radians, for the guards' rates
 constexpr double kAbductionMargin = 4.0 * kDegree;  // the guard acts this near the limits
 
+// x kept inside the middle 90% of [r.min, r.max]: unchanged up to 80% of that half-width,
+// then approaching its edge asymptotically (C1). A locked range [m, m] gives m.
 double soft_limit(double x, DofRange r) {
   const double mid = 0.5 * (r.min + r.max), half = 0.45 * (r.max - r.min);
   if (!(half > 0.0)) return mid;

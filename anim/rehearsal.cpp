@@ -10,12 +10,10 @@
 
 namespace liondance::anim {
 
-std::vector<StepFaults> rehearsal_faults(const planner::Piles& piles,
-                                         const std::vector<planner::Configuration>& plan,
-                                         const Rhythm& rhythm, double rate) {
+namespace {
+
+std::vector<StepFaults> faults_of(const Performance& performance, double rate) {
   std::vector<StepFaults> out;
-  if (plan.size() < 2) return out;
-  const Performance performance(piles, plan, rhythm);
   const int samples = int(performance.duration() * rate);
   std::size_t step = 0;
   for (int i = 0; i <= samples; ++i) {
@@ -37,8 +35,6 @@ std::vector<StepFaults> rehearsal_faults(const planner::Piles& piles,
   return out;
 }
 
-namespace {
-
 int total(const std::vector<StepFaults>& faults) {
   int n = 0;
   for (const StepFaults& f : faults)
@@ -48,6 +44,13 @@ int total(const std::vector<StepFaults>& faults) {
 
 }  // namespace
 
+std::vector<StepFaults> rehearsal_faults(const planner::Piles& piles,
+                                         const std::vector<planner::Configuration>& plan,
+                                         const Rhythm& rhythm, double rate) {
+  if (plan.size() < 2) return {};
+  return faults_of(Performance(piles, plan, rhythm), rate);
+}
+
 Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& start,
                    const planner::Configuration& goal, const planner::SearchOptions& search,
                    const Rhythm& rhythm, const RehearsalOptions& options) {
@@ -56,11 +59,12 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
   Rehearsal r;
   r.plan = planner.plan(start, goal, search);
   if (r.plan.status != planner::PlanStatus::kFound) return r;
-  std::vector<StepFaults> faults =
-      rehearsal_faults(piles, r.plan.configurations, rhythm, options.rate);
+  const Performance performance(piles, r.plan.configurations, rhythm);
+  r.search = performance.search();
+  if (r.plan.configurations.size() < 2) return r;  // no step to go round
+  std::vector<StepFaults> faults = faults_of(performance, options.rate);
   r.faulty_samples = r.first_faulty_samples = total(faults);
 
-  std::vector<Step> tried;  // the steps avoided so far
   planner::Plan latest = r.plan;
   while (!faults.empty() && r.rounds < options.max_rounds) {
     std::vector<Step> fresh;
@@ -71,26 +75,27 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
     }
     if (fresh.empty()) break;
     ++r.rounds;
-    std::vector<Step> next = tried;
-    next.insert(next.end(), fresh.begin(), fresh.end());
-    planner::Plan plan = planner.plan(start, goal, search, next);
+    std::vector<Step> avoid = r.avoided;
+    avoid.insert(avoid.end(), fresh.begin(), fresh.end());
+    planner::Plan plan = planner.plan(start, goal, search, avoid);
     if (plan.status != planner::PlanStatus::kFound) {
-      next = tried;
-      next.push_back(fresh.front());
-      plan = planner.plan(start, goal, search, next);
+      fresh.resize(1);
+      avoid = r.avoided;
+      avoid.push_back(fresh.front());
+      plan = planner.plan(start, goal, search, avoid);
       if (plan.status != planner::PlanStatus::kFound) {
         r.unavoidable.push_back(fresh.front());
         continue;
       }
-      fresh.resize(1);
     }
-    tried = next;
-    r.avoided.insert(r.avoided.end(), fresh.begin(), fresh.end());
-    latest = plan;
-    faults = rehearsal_faults(piles, latest.configurations, rhythm, options.rate);
-    if (total(faults) < r.faulty_samples) {
-      r.faulty_samples = total(faults);
+    r.avoided = std::move(avoid);
+    latest = std::move(plan);
+    const Performance replanned(piles, latest.configurations, rhythm);
+    faults = faults_of(replanned, options.rate);
+    if (const int n = total(faults); n < r.faulty_samples) {
+      r.faulty_samples = n;
       r.plan = latest;
+      r.search = replanned.search();
     }
   }
   return r;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "anim/performance.h"
 #include "anim/rhythm.h"
 #include "planner/search.h"
 
@@ -30,6 +31,9 @@ struct Rehearsal {
   std::vector<planner::Step> unavoidable;
   int faulty_samples = 0;        // of `plan`, at `rate`
   int first_faulty_samples = 0;  // of the planner's own plan
+  // The searches of `plan`'s performance (when found): Performance(piles, plan, rhythm, search)
+  // rebuilds it bitwise without searching again.
+  PerformanceSearch search;
 };
 
 // A step's faults, as rehearse counts them: one entry per step with at least one faulty sample.

@@ -205,30 +205,29 @@ int run_animate(const AnimateArgs& args) {
 
   // Plan the footsteps.
   const shot::PlannerInput& input = shot.planner;
-  planner::Plan plan;
+  try {
+    anim::validate(shot.animation.rhythm);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(shot.file + ": /lion/rhythm: " + e.what());
+  }
   anim::Rehearsal rehearsal;
   try {
     // Planned and rehearsed as render does it (pipeline/plan_cache.h): the same footsteps.
     planner::Planner planner(input.piles, input.limits, input.costs);
     rehearsal = anim::rehearse(planner, input.start, input.goal, {}, shot.animation.rhythm);
-    plan = rehearsal.plan;
   } catch (const std::invalid_argument& e) {
     return bad_input(shot.file + ": " + e.what());
   }
+  const planner::Plan& plan = rehearsal.plan;
   if (plan.status != planner::PlanStatus::kFound) {
     std::cerr << "liondance animate: " << shot.file << ": " << planner::status_name(plan.status)
               << ": " << plan.reason << "\n";
     return plan.status == planner::PlanStatus::kNoPath ? kExitNoPath : kExitGaveUp;
   }
 
-  // Animate, and bind the characters.
-  std::unique_ptr<anim::Performance> performance;
-  try {
-    performance = std::make_unique<anim::Performance>(input.piles, plan.configurations,
-                                                      shot.animation.rhythm);
-  } catch (const std::invalid_argument& e) {
-    return bad_input(shot.file + ": /lion/rhythm: " + e.what());
-  }
+  // Animate (from the rehearsal's searches: no second search), and bind the characters.
+  auto performance = std::make_unique<anim::Performance>(input.piles, plan.configurations,
+                                                         shot.animation.rhythm, rehearsal.search);
   std::unique_ptr<anim::Cast> cast;
   try {
     cast = std::make_unique<anim::Cast>(pipeline::make_shot_cast(shot, *performance));

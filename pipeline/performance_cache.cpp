@@ -1,25 +1,17 @@
 #include "pipeline/performance_cache.h"
 
-#include <sys/stat.h>
-
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/fnv.h"
+#include "pipeline/exact_double.h"
 #include "pipeline/plan_cache.h"
 
 namespace liondance::pipeline {
 
 namespace {
-
-std::string hex(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
-}
 
 bool read_double(std::istream& in, double& x) {
   std::string word;
@@ -38,7 +30,7 @@ std::string performance_key(const shot::Shot& shot) {
 void write_key(std::ostringstream& out, const anim::KeyPosture& k) {
   for (double x : {k.pelvis.x, k.pelvis.y, k.pelvis.z, k.yaw, k.pelvis_pitch, k.pelvis_roll,
                    k.chest_pitch, k.chest_roll, k.head_pitch})
-    out << hex(x) << " ";
+    out << exact_double(x) << " ";
   out << int(k.stance) << "\n";
 }
 
@@ -75,7 +67,8 @@ bool read_cache(const std::filesystem::path& file, const std::string& key,
 }  // namespace
 
 CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan& plan,
-                                     const std::filesystem::path& dir) {
+                                     const std::filesystem::path& dir,
+                                     const anim::PerformanceSearch* searched) {
   const std::string key = performance_key(shot);
   CachedPerformance out;
   out.file = dir / ("performance-" + key + ".txt");
@@ -90,9 +83,15 @@ CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan
       // Does not fit this plan: animate again and replace it.
     }
   }
-  out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
-                                                        shot.animation.rhythm);
-  search = out.performance->search();
+  if (searched) {
+    out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
+                                                          shot.animation.rhythm, *searched);
+    search = *searched;
+  } else {
+    out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
+                                                          shot.animation.rhythm);
+    search = out.performance->search();
+  }
   std::ostringstream text;
   text << "liondance-performance " << key << " " << search.keys.size() << " "
        << search.plant_yaws.size() << "\n";
@@ -100,7 +99,7 @@ CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan
     for (const anim::KeyPosture& k : pair)
       write_key(text, k);
   for (double y : search.plant_yaws)
-    text << hex(y) << "\n";
+    text << exact_double(y) << "\n";
   text << "end\n";
   std::filesystem::create_directories(dir);
   write_file_atomically(out.file, text.str());

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/fnv.h"
+#include "pipeline/exact_double.h"
 
 namespace liondance::pipeline {
 
@@ -16,12 +17,6 @@ namespace {
 // Bump when the planner's results change for the same input.
 constexpr const char* kPlannerRevision = "planner-1";
 constexpr const char* kRehearsalRevision = "rehearsal-1";
-
-std::string hex(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a", x);
-  return buf;
-}
 
 bool read_cache(const std::filesystem::path& file, const std::string& key,
                 const shot::PlannerInput& input, planner::Plan& plan) {
@@ -61,7 +56,7 @@ std::string animation_key_text(const shot::PlannerInput& input, const anim::Rhyt
   std::string text = plan_key(input);
   for (double x : {rhythm.bpm, rhythm.beats_per_step, rhythm.exaggeration, rhythm.anticipation,
                    rhythm.settle, rhythm.lead_in_beats, rhythm.hold_beats})
-    text += " " + hex(x);
+    text += " " + exact_double(x);
   struct stat st {};
   if (stat("/proc/self/exe", &st) == 0)
     text += " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
@@ -83,7 +78,7 @@ CachedPlan cached_plan(const shot::PlannerInput& input, const anim::Rhythm& rhyt
   planner::Planner planner(input.piles, input.limits, input.costs);
   const anim::Rehearsal rehearsal = anim::rehearse(planner, input.start, input.goal, {}, rhythm);
   out.plan = rehearsal.plan;
-  out.rehearsal_rounds = rehearsal.rounds;
+  out.search = rehearsal.search;
   if (out.plan.status != planner::PlanStatus::kFound) return out;
   std::ostringstream text;
   text << "liondance-plan " << key << " " << out.plan.configurations.size() << " ";

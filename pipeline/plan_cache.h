@@ -6,6 +6,7 @@
 // again.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "anim/rehearsal.h"
@@ -26,7 +27,9 @@ struct CachedPlan {
   planner::Plan plan;
   std::filesystem::path file;  // where it is cached
   bool from_cache = false;     // read back (true) or planned now (false)
-  int rehearsal_rounds = 0;    // replans the rehearsal made (planned now only)
+  // Planned now: the searches of the rehearsed plan's performance (cached_performance
+  // rebuilds it from them instead of searching again).
+  std::optional<anim::PerformanceSearch> search;
 };
 
 // Reads `dir`/plan-<key>.txt when it is there and well formed, else plans, rehearses and

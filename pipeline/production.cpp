@@ -74,6 +74,11 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.shot = shot;
+  try {
+    anim::validate(shot.animation.rhythm);  // before the rehearsal performs with it
+  } catch (const std::invalid_argument& e) {
+    throw ProductionError(shot.file + ": /lion/rhythm: " + e.what(), 2);
+  }
   CachedPlan cached;
   try {
     cached = cached_plan(shot.planner, shot.animation.rhythm, cache_dir);
@@ -86,7 +91,8 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
         cached.plan.status == planner::PlanStatus::kNoPath ? 3 : 4);
   d.from_cache = cached.from_cache;
   try {
-    CachedPerformance animated = cached_performance(shot, cached.plan, cache_dir);
+    CachedPerformance animated =
+        cached_performance(shot, cached.plan, cache_dir, cached.search ? &*cached.search : nullptr);
     d.performance = std::move(animated.performance);
     d.performance_from_cache = animated.from_cache;
   } catch (const std::invalid_argument& e) {

@@ -27,6 +27,18 @@ Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed) {
   return r;
 }
 
+// The rehearsal hands over the searches of the plan it keeps (animate and render build the
+// performance from them): the rebuilt performance is bitwise the searched one.
+void expect_search_rebuilds(const Rehearsed& r) {
+  const auto& plan = r.rehearsal.plan.configurations;
+  const Performance searched(r.layout.piles, plan);
+  const Performance rebuilt(r.layout.piles, plan, {}, r.rehearsal.search);
+  for (double t = 0.0; t <= searched.duration(); t += 0.37) {
+    const DancerPoses a = searched.pose_at(t), b = rebuilt.pose_at(t);
+    EXPECT_EQ(a.pose, b.pose) << "t " << t;
+  }
+}
+
 TEST(Rehearsal, ACleanPlanIsKept) {
   const Rehearsed r = rehearsed(planner::LayoutKind::kQuincunx, 2);
   ASSERT_EQ(r.own.status, planner::PlanStatus::kFound);
@@ -34,6 +46,7 @@ TEST(Rehearsal, ACleanPlanIsKept) {
   EXPECT_EQ(r.rehearsal.first_faulty_samples, 0);
   EXPECT_TRUE(r.rehearsal.avoided.empty());
   EXPECT_EQ(r.rehearsal.plan.configurations, r.own.configurations);
+  expect_search_rebuilds(r);
 }
 
 // Competition seed 8 (an ankle past its twist range at a lift-off), quincunx seed 10 (an ankle
@@ -71,6 +84,7 @@ TEST(Rehearsal, FaultyStepsAreReplannedRound) {
     // Deterministic: the same replans again (checked on the shortest of the three).
     if (kind == planner::LayoutKind::kQuincunx) {
       EXPECT_EQ(rehearsed(kind, seed).rehearsal.plan.configurations, plan) << name;
+      expect_search_rebuilds(r);
     }
   }
 }
