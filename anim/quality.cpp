@@ -39,12 +39,36 @@ Sole sole_of(const Skeleton& s, const Transform& ankle) {
   return r;
 }
 
-// Horizontal distance from a pile's axis to the sole rectangle (0 inside).
+// Horizontal distance from a pile's axis to the sole rectangle seen from above (0 inside). A
+// pitched sole (a raised heel, a swinging foot) covers a parallelogram, not its full rectangle.
 double plan_distance(const Sole& s, const planner::Pile& p) {
-  const Vec3 d{p.x - s.centre.x, p.y - s.centre.y, 0.0};
-  const double u = dot(d, s.fx), v = dot(d, s.fy);
-  const double cu = std::clamp(u, -s.hx, s.hx), cv = std::clamp(v, -s.hy, s.hy);
-  return std::hypot(u - cu, v - cv);
+  std::array<Vec3, 4> c;
+  int n = 0;
+  for (double a : {-1.0, 1.0})
+    for (double b : {-a, a}) {  // round the rectangle
+      c[n] = s.centre + a * s.hx * s.fx + b * s.hy * s.fy;
+      c[n].z = 0.0;
+      ++n;
+    }
+  const Vec3 q{p.x, p.y, 0.0};
+  bool inside = true;
+  double side = 0.0, nearest = kInf;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 e = c[(i + 1) % 4] - c[i], w = q - c[i];
+    const double turn = e.x * w.y - e.y * w.x;
+    if (turn != 0.0) {
+      if (side == 0.0) side = turn;
+      if ((turn > 0.0) != (side > 0.0)) inside = false;
+    }
+    const double t = dot(e, e) > 0.0 ? std::clamp(dot(w, e) / dot(e, e), 0.0, 1.0) : 0.0;
+    nearest = std::min(nearest, length(w - t * e));
+  }
+  return inside && side != 0.0 ? 0.0 : nearest;
+}
+
+bool over_pile(const Sole& sole, const planner::Pile& pile) {
+  if (std::hypot(pile.x - sole.centre.x, pile.y - sole.centre.y) > pile.radius + 0.3) return false;
+  return plan_distance(sole, pile) < pile.radius;
 }
 
 struct JerkTracker {
@@ -70,6 +94,21 @@ struct JerkTracker {
 };
 
 }  // namespace
+
+double foot_penetration(const Performance& perf, const DancerPoses& p) {
+  double deepest = 0.0;
+  for (int leg = 0; leg < 4; ++leg) {
+    const int d = dancer_of_leg(leg);
+    const Skeleton& s = perf.skeleton(d);
+    const Sole sole = sole_of(s, p.world[d][leg % 2 == 0 ? kLAnkle : kRAnkle]);
+    deepest = std::max(deepest, -sole.bottom);  // the ground
+    for (const planner::Pile& pile : perf.piles())
+      if (over_pile(sole, pile))
+        deepest = std::max(
+            deepest, std::min(pile.height - sole.bottom, pile.radius - plan_distance(sole, pile)));
+  }
+  return deepest;
+}
 
 QualityReport measure_quality(const Performance& perf, const QualityOptions& options) {
   if (!(options.fps > 0.0) || options.oversample < 1)
@@ -123,22 +162,14 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
           }
         r.sole_outside_plate += outside;
       }
-      r.penetration_mm = std::max(r.penetration_mm, -1e3 * sole.bottom);  // the ground
-      for (std::size_t k = 0; k < piles.size(); ++k) {
-        const planner::Pile& pile = piles[k];
-        if (std::hypot(pile.x - sole.centre.x, pile.y - sole.centre.y) > pile.radius + 0.3)
-          continue;
-        const double dist = plan_distance(sole, pile);
-        if (dist >= pile.radius) continue;  // not over this pile
-        const double depth = std::min(pile.height - sole.bottom, pile.radius - dist);
-        r.penetration_mm = std::max(r.penetration_mm, 1e3 * depth);
-        if (!f.planted) {
-          const Swing& w = perf.swings()[f.swing];
-          if (k != w.from && k != w.to)
-            r.min_swing_clearance_m = std::min(r.min_swing_clearance_m, sole.bottom - pile.height);
-        }
-      }
+      if (f.planted) continue;
+      const Swing& w = perf.swings()[f.swing];
+      for (std::size_t k = 0; k < piles.size(); ++k)
+        if (k != w.from && k != w.to && over_pile(sole, piles[k]))
+          r.min_swing_clearance_m =
+              std::min(r.min_swing_clearance_m, sole.bottom - piles[k].height);
     }
+    r.penetration_mm = std::max(r.penetration_mm, 1e3 * foot_penetration(perf, p));
 
     // Joint limits
     for (int d = 0; d < 2; ++d)

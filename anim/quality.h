@@ -58,6 +58,10 @@ struct QualityReport {
 
 QualityReport measure_quality(const Performance& performance, const QualityOptions& options = {});
 
+// How deep the deepest sole goes into a pile (its cylinder) or the ground at pose p, m (0 when
+// every foot is clear).
+double foot_penetration(const Performance& performance, const DancerPoses& p);
+
 // One "name: value unit" line per measure.
 std::string describe(const QualityReport& report);
 

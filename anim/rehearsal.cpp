@@ -6,11 +6,15 @@
 
 #include "anim/body.h"
 #include "anim/performance.h"
+#include "anim/quality.h"
 #include "anim/skeleton.h"
 
 namespace liondance::anim {
 
 namespace {
+
+// A sole this deep in a pile or the ground is faulty (the quality bar is 1 mm).
+constexpr double kPenetrationFault = 0.001;
 
 std::vector<StepFaults> faults_of(const Performance& performance, double rate) {
   std::vector<StepFaults> out;
@@ -20,7 +24,8 @@ std::vector<StepFaults> faults_of(const Performance& performance, double rate) {
     const double t = i / rate;
     const DancerPoses p = performance.pose_at(t);
     bool faulty = p.unreached > 0 || !check_limits(p.pose[kHeadDancer]).empty() ||
-                  !check_limits(p.pose[kTailDancer]).empty();
+                  !check_limits(p.pose[kTailDancer]).empty() ||
+                  foot_penetration(performance, p) > kPenetrationFault;
     if (!faulty) {
       const Body head = body_capsules(performance.skeleton(kHeadDancer), p.world[kHeadDancer]);
       const Body tail = body_capsules(performance.skeleton(kTailDancer), p.world[kTailDancer]);

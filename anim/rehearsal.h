@@ -1,7 +1,8 @@
 #pragma once
 // Rehearsal: the animator performs a plan before it is used and asks the planner to go round
-// the steps it cannot perform cleanly (a joint past its limit, a limb out of reach, the
-// dancers' bodies touching), then performs the new plan, for a few rounds. The planner's
+// the steps it cannot perform cleanly (a joint past its limit, a limb out of reach, a sole more
+// than 1 mm into a pile, the dancers' bodies touching), then performs the new plan, for a few
+// rounds. The planner's
 // legality conditions cannot see these: they depend on the whole posture, not on the piles
 // alone. docs/anim.md, "Rehearsal".
 

@@ -15,7 +15,7 @@ namespace liondance::pipeline {
 namespace {
 
 // Bump when the planner's results change for the same input.
-constexpr const char* kPlannerRevision = "planner-1";
+constexpr const char* kPlannerRevision = "planner-2";
 constexpr const char* kRehearsalRevision = "rehearsal-1";
 
 bool read_cache(const std::filesystem::path& file, const std::string& key,

@@ -45,6 +45,12 @@ bool is_legal(const Piles& piles, const Limits& limits, const Configuration& q);
 // dancers' separation away from its comfortable middle. Zero for an easy stance.
 double posture_cost(const Piles& piles, const Limits& limits, const Configuration& q);
 
+// Soft cost of how far q's dancers are from a connected lion: the tail dancer's hands reach the
+// head dancer's waist while the reach r = separation + max(0, -dz) + 0.2 max(0, dz) (dz the
+// head dancer's plates above the tail dancer's) stays under about 0.9 m; the cost is
+// ((r - 0.9) / 0.3)^2 beyond that, 0 below.
+double connection_cost(const Piles& piles, const Configuration& q);
+
 // One short sentence: "L4 (dancer's feet): ...; L6 (...): ...".
 std::string describe(const std::vector<Violation>& violations);
 

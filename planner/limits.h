@@ -26,12 +26,15 @@ struct Limits {
 
 // Cost of a plan (see docs/planner.md): per footstep
 //   step_cost + distance * horizontal length + climb * |dz| + posture * posture(q')
-// where posture(q') in [0, 4] measures how far q' is from an easy stance.
+//   + connection * connection(q')
+// where posture(q') in [0, 4] measures how far q' is from an easy stance and connection(q') how
+// far beyond the tail dancer's reach of the head dancer's waist the dancers stand.
 struct CostWeights {
   double step = 0.1;
   double distance = 1.0;
   double climb = 0.5;
   double posture = 0.2;
+  double connection = 3.0;
 };
 
 }  // namespace liondance::planner

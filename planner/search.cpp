@@ -207,7 +207,8 @@ struct Planner::Impl {
   }
 
   double move_cost(PileIndex from, PileIndex to, const Configuration& next) const {
-    return edge_cost(from, to) + costs.posture * posture_cost(field.piles(), field.limits(), next);
+    return edge_cost(from, to) + costs.posture * posture_cost(field.piles(), field.limits(), next) +
+           costs.connection * connection_cost(field.piles(), next);
   }
 
   std::uint32_t add_node(std::uint64_t key, std::uint32_t from, double cost, double estimate) {
@@ -268,7 +269,8 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
     if (greedy) {
       Configuration q = Configuration::from_key(keys[n]);
       return costs.distance * straight_distance(q, goal) +
-             costs.posture * posture_cost(piles, limits, q);
+             costs.posture * posture_cost(piles, limits, q) +
+             costs.connection * connection_cost(piles, q);
     }
     return g[n] + weight * h[n];
   };

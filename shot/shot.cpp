@@ -286,6 +286,7 @@ class Reader : public detail::FieldReader {
         {"distance", &planner::CostWeights::distance},
         {"climb", &planner::CostWeights::climb},
         {"posture", &planner::CostWeights::posture},
+        {"connection", &planner::CostWeights::connection},
     };
     planner::CostWeights costs;
     for (const Field& f : kFields)
@@ -500,8 +501,11 @@ std::string planner_input_json(const PlannerInput& input) {
   }
 
   const planner::CostWeights& c = input.costs;
-  const std::pair<const char*, double> costs[] = {
-      {"step", c.step}, {"distance", c.distance}, {"climb", c.climb}, {"posture", c.posture}};
+  const std::pair<const char*, double> costs[] = {{"step", c.step},
+                                                  {"distance", c.distance},
+                                                  {"climb", c.climb},
+                                                  {"posture", c.posture},
+                                                  {"connection", c.connection}};
   out += "\n    },\n    \"costs\": {";
   for (std::size_t i = 0; i < std::size(costs); ++i) {
     out += i ? ",\n      \"" : "\n      \"";

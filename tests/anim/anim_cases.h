@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/rehearsal.h"
 #include "planner/layout.h"
 #include "planner/search.h"
 
@@ -16,12 +17,37 @@ struct PlanCase {
   planner::Plan plan;
 };
 
+// The paper's cost, without the connection term: the planner then uses the whole L5 range, so
+// its plans hold the widest and most uneven stances the limits allow (the animator's hardest
+// cases).
+inline planner::CostWeights paper_costs() {
+  planner::CostWeights c;
+  c.connection = 0.0;
+  return c;
+}
+
+// The planner's own plan with the paper's cost, unrehearsed: an animator regression shows here
+// instead of being planned round.
 inline PlanCase plan_case(planner::LayoutKind kind, std::uint64_t seed) {
   PlanCase c;
   c.name = std::string(planner::layout_name(kind)) + " seed " + std::to_string(seed);
   c.layout = planner::generate_layout({kind, 0, seed, 0});
-  planner::Planner planner(c.layout.piles, planner::Limits{});
+  planner::Planner planner(c.layout.piles, planner::Limits{}, paper_costs());
   c.plan = planner.plan(c.layout.start, c.layout.goal);
+  return c;
+}
+
+// What a user gets: the plan with the default costs (the connection term included), rehearsed.
+struct ConnectedCase : PlanCase {
+  Rehearsal rehearsal;
+};
+inline ConnectedCase connected_case(planner::LayoutKind kind, std::uint64_t seed) {
+  ConnectedCase c;
+  c.name = std::string(planner::layout_name(kind)) + " seed " + std::to_string(seed);
+  c.layout = planner::generate_layout({kind, 0, seed, 0});
+  planner::Planner planner(c.layout.piles, planner::Limits{});
+  c.rehearsal = rehearse(planner, c.layout.start, c.layout.goal, {}, {});
+  c.plan = c.rehearsal.plan;
   return c;
 }
 

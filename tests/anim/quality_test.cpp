@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "tests/anim/anim_cases.h"
@@ -85,6 +86,81 @@ TEST(Quality, GripReachesTheWaist) {
   const QualityReport apart = measure_quality(Performance(far, {{{0, 1, 2, 3}}}));
   EXPECT_GT(apart.max_grip_gap_mm, 100.0);
   EXPECT_DOUBLE_EQ(apart.grip_off_fraction, 1.0) << "hands off in every sample";
+}
+
+// What users get (default costs, rehearsed plans), per layout kind, seeds 1-6: every bar, and
+// the hands on the waist far more often than on the paper's plans (59 % of the samples off the
+// waist there; docs/anim.md, "Status"). Measured: 26 % over the 24 plans, at most 59 % in one.
+class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
+
+TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
+  double off = 0.0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const testing::ConnectedCase c = testing::connected_case(GetParam(), seed);
+    ASSERT_EQ(c.plan.status, planner::PlanStatus::kFound) << c.name;
+    const Performance perf(c.layout.piles, c.plan.configurations, {}, c.rehearsal.search);
+    const QualityReport r = measure_quality(perf);
+    std::cout << "-- " << c.name << ": " << c.plan.configurations.size() - 1 << " steps, "
+              << c.rehearsal.rounds << " replans, hands off the waist "
+              << 100.0 * r.grip_off_fraction << " %, worst gap " << r.max_grip_gap_mm << " mm\n";
+    EXPECT_EQ(c.rehearsal.faulty_samples, 0) << c.name;
+    EXPECT_LE(r.planted_slide_mm, 1.0) << c.name;
+    EXPECT_LE(r.penetration_mm, 1.0) << c.name;
+    EXPECT_EQ(r.ik_failures, 0) << c.name;
+    EXPECT_EQ(r.limit_violations, 0) << c.name << " worst " << r.worst_limit_dof;
+    EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
+    EXPECT_EQ(r.sole_outside_plate, 0) << c.name;
+    EXPECT_LE(r.grip_off_fraction, 0.62) << c.name;
+    off += r.grip_off_fraction / 6.0;
+  }
+  EXPECT_LE(off, 0.45) << "mean share of samples with the hands off the waist";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    GeneratedLayouts, ConnectedLion,
+    ::testing::Values(planner::LayoutKind::kCompetition, planner::LayoutKind::kGrid,
+                      planner::LayoutKind::kQuincunx, planner::LayoutKind::kRandom),
+    [](const auto& kind) { return std::string(planner::layout_name(kind.param)); });
+
+// foot_penetration: a planted sole lowered 5 mm is 5 mm into its plate. A foot pitched 60
+// degrees toe-down beside a plate, its toes 5 cm below the plate's top, is not in it (seen from
+// above a pitched sole covers a parallelogram, not its whole length), and is 2 cm in once its toe
+// edge is 2 cm over the rim.
+TEST(Quality, FootPenetrationSeesSolesInPlates) {
+  const auto c = testing::plan_case(planner::LayoutKind::kCompetition, 1);
+  const Performance perf(c.layout.piles, c.plan.configurations);
+  DancerPoses p = perf.pose_at(0.0);
+  EXPECT_LE(foot_penetration(perf, p), 1e-6);
+  Transform& ankle = p.world[kHeadDancer][kLAnkle];
+  ankle.translation.z -= 0.005;
+  EXPECT_NEAR(foot_penetration(perf, p), 0.005, 1e-6);
+
+  // The pile with the emptiest side, approached from there.
+  const planner::Piles& piles = perf.piles();
+  const planner::Pile* pile = nullptr;
+  double best = -1.0, away = 0.0;
+  for (const planner::Pile& candidate : piles)
+    for (int i = 0; i < 36; ++i) {
+      const double a = i * 10.0 * kDegree;
+      double nearest = 1e9;
+      for (const planner::Pile& o : piles)
+        if (&o != &candidate)
+          nearest = std::min(nearest, std::hypot(o.x - candidate.x - 0.5 * std::cos(a),
+                                                 o.y - candidate.y - 0.5 * std::sin(a)) -
+                                          o.radius);
+      if (nearest > best) best = nearest, away = a, pile = &candidate;
+    }
+  ASSERT_GT(best, 0.3);
+  const Skeleton& s = perf.skeleton(kHeadDancer);
+  ankle.rotation = rot_z(away + kPi) * rot_y(60.0 * kDegree);  // toes towards the pile, down
+  auto toe_at = [&](double from_axis) {
+    const Vec3 toe{pile->x + from_axis * std::cos(away), pile->y + from_axis * std::sin(away),
+                   pile->height - 0.05};
+    ankle.translation = toe - rotate(ankle.rotation, toe_offset(s));
+    return foot_penetration(perf, p);
+  };
+  EXPECT_LE(toe_at(pile->radius + 0.10), 1e-6);
+  EXPECT_NEAR(toe_at(pile->radius - 0.02), 0.02, 1e-6);
 }
 
 // A step far beyond a leg's reach: the measures must see it.

@@ -8,6 +8,7 @@
 #include "anim/performance.h"
 #include "anim/quality.h"
 #include "planner/layout.h"
+#include "tests/anim/anim_cases.h"
 
 namespace liondance::anim {
 namespace {
@@ -18,10 +19,11 @@ struct Rehearsed {
   Rehearsal rehearsal;
 };
 
+// With the paper's cost (no connection term), whose plans for these seeds are known faulty.
 Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed) {
   Rehearsed r;
   r.layout = planner::generate_layout({kind, 0, seed, 0});
-  planner::Planner planner(r.layout.piles, planner::Limits{});
+  planner::Planner planner(r.layout.piles, planner::Limits{}, testing::paper_costs());
   r.own = planner.plan(r.layout.start, r.layout.goal);
   r.rehearsal = rehearse(planner, r.layout.start, r.layout.goal, {}, {});
   return r;

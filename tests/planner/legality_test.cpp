@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "planner/field.h"
 
 namespace lp = liondance::planner;
@@ -189,6 +191,31 @@ TEST(Legality, PostureCostIsZeroForAnEasyStanceAndGrowsWithSpread) {
     EXPECT_GT(c, previous);
     EXPECT_LE(c, 4.0);
     previous = c;
+  }
+}
+
+// Pile order: x, y, height, radius. The head dancer's feet move ahead (the separation grows)
+// and up or down; a head dancer standing lower costs as much reach as separation.
+TEST(Legality, ConnectionCostGrowsWithSeparationAndAHeadDancerStandingLower) {
+  Stance s;
+  EXPECT_NEAR(lp::connection_cost(s.piles, s.q), 1.0 / 9.0, 1e-12);  // 1.0 m apart, level
+  auto cost = [&s](double separation, double head_up) {
+    lp::Piles piles = s.piles;
+    for (int i : {0, 1}) {
+      piles[i].x = separation;
+      piles[i].height = 1.5 + head_up;
+    }
+    return lp::connection_cost(piles, s.q);
+  };
+  EXPECT_EQ(cost(0.9, 0.0), 0.0);
+  EXPECT_NEAR(cost(1.2, 0.0), 1.0, 1e-12);  // ((1.2 - 0.9) / 0.3)^2
+  EXPECT_NEAR(cost(1.5, 0.0), 4.0, 1e-12);
+  EXPECT_NEAR(cost(0.9, -0.3), cost(1.2, 0.0), 1e-12);          // 0.3 m lower = 0.3 m further
+  EXPECT_NEAR(cost(0.9, 0.3), std::pow(0.06 / 0.3, 2), 1e-12);  // higher costs a fifth
+  double previous = 0.0;
+  for (double separation : {1.0, 1.1, 1.3, 1.6}) {
+    EXPECT_GT(cost(separation, 0.0), previous);
+    previous = cost(separation, 0.0);
   }
 }
 

@@ -72,10 +72,21 @@ double posture(const std::vector<P>& p, const lp::Limits& l, const std::array<in
   return cost + dev(std::hypot(hx - tx, hy - ty), l.min_separation, easy_sep, l.max_separation);
 }
 
+// docs/planner.md: reach = |H - T| + max(0, -dz) + 0.2 max(0, dz), cost ((reach - 0.9) / 0.3)^2
+// beyond 0.9 m.
+double connection(const std::vector<P>& p, const std::array<int, 4>& q) {
+  double hx = (p[q[0]].x + p[q[1]].x) / 2, hy = (p[q[0]].y + p[q[1]].y) / 2;
+  double tx = (p[q[2]].x + p[q[3]].x) / 2, ty = (p[q[2]].y + p[q[3]].y) / 2;
+  double dz = (p[q[0]].z + p[q[1]].z - p[q[2]].z - p[q[3]].z) / 2;
+  double reach = std::hypot(hx - tx, hy - ty) + (dz < 0 ? -dz : 0.2 * dz);
+  return reach > 0.9 ? std::pow((reach - 0.9) / 0.3, 2) : 0.0;
+}
+
 double step_cost(const std::vector<P>& p, const lp::Limits& l, const lp::CostWeights& w, int from,
                  int to, const std::array<int, 4>& next) {
   return w.step + w.distance * std::hypot(p[to].x - p[from].x, p[to].y - p[from].y) +
-         w.climb * std::abs(p[to].z - p[from].z) + w.posture * posture(p, l, next);
+         w.climb * std::abs(p[to].z - p[from].z) + w.posture * posture(p, l, next) +
+         w.connection * connection(p, next);
 }
 
 // Dijkstra over every configuration: the optimum, or infinity when there is no path.

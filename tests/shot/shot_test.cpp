@@ -89,6 +89,7 @@ TEST(ParseShot, MinimalFileTakesDefaults) {
   EXPECT_EQ(in.costs.distance, c.distance);
   EXPECT_EQ(in.costs.climb, c.climb);
   EXPECT_EQ(in.costs.posture, c.posture);
+  EXPECT_EQ(in.costs.connection, c.connection);
 }
 
 TEST(ParseShot, ReadsEveryLimitAndCost) {
@@ -96,7 +97,7 @@ TEST(ParseShot, ReadsEveryLimitAndCost) {
     "limits": {"max_step": 1.1, "max_step_up": 0.4, "max_step_down": 0.7, "min_spread": 0.3,
                "max_spread": 0.9, "max_height_gap": 0.5, "min_separation": 0.8,
                "max_separation": 1.5, "max_swing_lift": 0.35},
-    "costs": {"step": 0.2, "distance": 2.0, "climb": 0.0, "posture": 0.3})");
+    "costs": {"step": 0.2, "distance": 2.0, "climb": 0.0, "posture": 0.3, "connection": 0.0})");
   PlannerInput in = parse_shot(text, "t.json").planner;
   EXPECT_EQ(in.goal, (planner::Configuration{{0, 1, 2, 3}}));
   EXPECT_DOUBLE_EQ(in.limits.max_step, 1.1);
@@ -112,6 +113,7 @@ TEST(ParseShot, ReadsEveryLimitAndCost) {
   EXPECT_DOUBLE_EQ(in.costs.distance, 2.0);
   EXPECT_DOUBLE_EQ(in.costs.climb, 0.0);
   EXPECT_DOUBLE_EQ(in.costs.posture, 0.3);
+  EXPECT_DOUBLE_EQ(in.costs.connection, 0.0);
 }
 
 TEST(ParseShot, PartialLimitsKeepTheOtherDefaults) {
@@ -433,6 +435,7 @@ TEST(PlannerInputJson, RoundTripsWithinAMillimetre) {
   in.limits.max_swing_lift = 0.4;
   in.costs.posture = 0.0001;
   in.costs.climb = 0.0;
+  in.costs.connection = 1.25;
 
   std::string text = planner_input_json(in);
   PlannerInput out = parse_shot(text, "rt.json").planner;
@@ -451,6 +454,7 @@ TEST(PlannerInputJson, RoundTripsWithinAMillimetre) {
   EXPECT_NEAR(out.limits.max_separation, planner::Limits{}.max_separation, 1e-9);
   EXPECT_NEAR(out.costs.posture, 0.0001, 1e-12);
   EXPECT_EQ(out.costs.climb, 0.0);
+  EXPECT_EQ(out.costs.connection, 1.25);
 
   // Millimetres, one pile a line.
   EXPECT_NE(text.find(R"({"x": -1.000, "y": 0.000, "height": 1.000, "radius": 0.204})"),
