@@ -1,5 +1,6 @@
 // Median time per plan and nodes expanded, for each algorithm, on random fields of 60 (the
-// paper's size), 500, 2,000 and 10,000 piles crossed from one end to the other.
+// paper's size), 500, 2,000 and 10,000 piles crossed from one end to the other; and the default
+// algorithm with the connection term on, as shot files plan (`connected`, up to 2,000 piles).
 //
 //   build/bin/planner_bench --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 
@@ -18,6 +19,7 @@ namespace {
 struct Case {
   lp::Layout layout;
   std::unique_ptr<lp::Planner> planner;
+  std::unique_ptr<lp::Planner> connected;  // with a shot file's costs
 };
 
 // Fields are generated once per size and shared by the algorithms, so they plan the same task.
@@ -28,17 +30,21 @@ Case& field(int piles) {
     Case c;
     c.layout = lp::generate_layout({lp::LayoutKind::kRandom, piles, 1});
     c.planner = std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{});
+    lp::CostWeights shot;
+    shot.connection = lp::CostWeights::kShotConnection;
+    c.connected = std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{}, shot);
     it = cases.emplace(piles, std::move(c)).first;
   }
   return it->second;
 }
 
-void plan(benchmark::State& state, lp::Algorithm algorithm) {
+void plan(benchmark::State& state, lp::Algorithm algorithm, bool connected = false) {
   Case& c = field(int(state.range(0)));
+  lp::Planner& planner = connected ? *c.connected : *c.planner;
   lp::SearchOptions options{algorithm};
   lp::Plan result;
   for (auto _ : state) {
-    result = c.planner->plan(c.layout.start, c.layout.goal, options);
+    result = planner.plan(c.layout.start, c.layout.goal, options);
     // Not DoNotOptimize(result.cost): benchmark 1.7's "+r" asm constraint can put a double in a
     // general register and hand back garbage under GCC 12.
     benchmark::ClobberMemory();
@@ -63,5 +69,10 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK_CAPTURE(plan, bfp, lp::Algorithm::kBestFirst)->Apply(sizes);
 BENCHMARK_CAPTURE(plan, weighted, lp::Algorithm::kWeightedAStar)->Apply(sizes);
 BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)->Apply(sizes);
+BENCHMARK_CAPTURE(plan, connected, lp::Algorithm::kWeightedAStar, true)
+    ->Arg(60)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

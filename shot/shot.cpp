@@ -288,7 +288,7 @@ class Reader : public detail::FieldReader {
         {"posture", &planner::CostWeights::posture},
         {"connection", &planner::CostWeights::connection},
     };
-    planner::CostWeights costs;
+    planner::CostWeights costs = shot_costs();
     for (const Field& f : kFields)
       if (const JsonValue* x = v.find(f.name))
         costs.*f.member = non_negative_number(*x, pointer_append(pointer, f.name));

@@ -35,12 +35,19 @@ class ShotError : public std::runtime_error {
   int line_;
 };
 
+inline planner::CostWeights shot_costs() {
+  planner::CostWeights c;
+  c.connection = planner::CostWeights::kShotConnection;
+  return c;
+}
+
 struct PlannerInput {
   planner::Piles piles;
   planner::Configuration start;
   planner::Configuration goal;
   planner::Limits limits;
-  planner::CostWeights costs;
+  // The planner's costs with the connection term on: an animated lion stays in one piece.
+  planner::CostWeights costs = shot_costs();
 };
 
 // A rigged glTF character the shot substitutes for a generated one (lion.characters).

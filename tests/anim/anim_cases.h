@@ -8,6 +8,7 @@
 #include "anim/rehearsal.h"
 #include "planner/layout.h"
 #include "planner/search.h"
+#include "shot/shot.h"
 
 namespace liondance::anim::testing {
 
@@ -17,13 +18,11 @@ struct PlanCase {
   planner::Plan plan;
 };
 
-// The paper's cost, without the connection term: the planner then uses the whole L5 range, so
-// its plans hold the widest and most uneven stances the limits allow (the animator's hardest
-// cases).
+// The paper's cost, without the connection term (the planner's default): the planner then
+// uses the whole L5 range, so its plans hold the widest and most uneven stances the limits
+// allow (the animator's hardest cases).
 inline planner::CostWeights paper_costs() {
-  planner::CostWeights c;
-  c.connection = 0.0;
-  return c;
+  return planner::CostWeights{};
 }
 
 // The planner's own plan with the paper's cost, unrehearsed: an animator regression shows here
@@ -37,7 +36,8 @@ inline PlanCase plan_case(planner::LayoutKind kind, std::uint64_t seed) {
   return c;
 }
 
-// What a user gets: the plan with the default costs (the connection term included), rehearsed.
+// What a user gets: the plan with a shot file's default costs (the connection term on),
+// rehearsed.
 struct ConnectedCase : PlanCase {
   Rehearsal rehearsal;
 };
@@ -45,7 +45,7 @@ inline ConnectedCase connected_case(planner::LayoutKind kind, std::uint64_t seed
   ConnectedCase c;
   c.name = std::string(planner::layout_name(kind)) + " seed " + std::to_string(seed);
   c.layout = planner::generate_layout({kind, 0, seed, 0});
-  planner::Planner planner(c.layout.piles, planner::Limits{});
+  planner::Planner planner(c.layout.piles, planner::Limits{}, shot::shot_costs());
   c.rehearsal = rehearse(planner, c.layout.start, c.layout.goal, {}, {});
   c.plan = c.rehearsal.plan;
   return c;

@@ -88,9 +88,10 @@ TEST(Quality, GripReachesTheWaist) {
   EXPECT_DOUBLE_EQ(apart.grip_off_fraction, 1.0) << "hands off in every sample";
 }
 
-// What users get (default costs, rehearsed plans), per layout kind, seeds 1-6: every bar, and
-// the hands on the waist far more often than on the paper's plans (59 % of the samples off the
-// waist there; docs/anim.md, "Status"). Measured: 26 % over the 24 plans, at most 59 % in one.
+// What users get (a shot file's costs, rehearsed plans), per layout kind, seeds 1-6: every
+// bar, and the hands on the waist far more often than on the paper's plans (59 % of the samples
+// off the waist there; docs/anim.md, "Status"). Measured: 26 % over the 24 plans, at most 59 %
+// in one.
 class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
 
 TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {

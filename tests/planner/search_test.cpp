@@ -189,7 +189,6 @@ lp::Configuration to_config(const std::array<int, 4>& a) {
 
 TEST(Search, MatchesBruteForceOnRandomFields) {
   const lp::Limits limits;
-  const lp::CostWeights weights;
   std::mt19937_64 rng(20261212);
   int found = 0, no_path = 0, instances = 0;
   std::size_t longest = 0;
@@ -197,6 +196,9 @@ TEST(Search, MatchesBruteForceOnRandomFields) {
     Instance in = random_instance(rng, 9 + int(rng() % 4), limits);
     if (in.legal_configurations.size() < 2) continue;
     ++instances;
+    // Every other instance with the connection term on (what shot files plan with).
+    lp::CostWeights weights;
+    if (instances % 2) weights.connection = lp::CostWeights::kShotConnection;
     auto pick = [&] { return in.legal_configurations[rng() % in.legal_configurations.size()]; };
     auto s = pick(), g = pick();
     double optimum = brute_force(in.p, limits, weights, s, g);

@@ -84,12 +84,13 @@ TEST(ParseShot, MinimalFileTakesDefaults) {
   EXPECT_EQ(in.limits.min_separation, d.min_separation);
   EXPECT_EQ(in.limits.max_separation, d.max_separation);
   EXPECT_TRUE(std::isinf(in.limits.max_swing_lift));
-  const planner::CostWeights c;
+  const planner::CostWeights c = shot_costs();
   EXPECT_EQ(in.costs.step, c.step);
   EXPECT_EQ(in.costs.distance, c.distance);
   EXPECT_EQ(in.costs.climb, c.climb);
   EXPECT_EQ(in.costs.posture, c.posture);
-  EXPECT_EQ(in.costs.connection, c.connection);
+  EXPECT_EQ(in.costs.connection, planner::CostWeights::kShotConnection);  // on for shots
+  EXPECT_EQ(planner::CostWeights{}.connection, 0.0);  // the planner's own: the paper's cost
 }
 
 TEST(ParseShot, ReadsEveryLimitAndCost) {
