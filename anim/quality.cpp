@@ -66,9 +66,20 @@ double plan_distance(const Sole& s, const planner::Pile& p) {
   return inside && side != 0.0 ? 0.0 : nearest;
 }
 
-bool over_pile(const Sole& sole, const planner::Pile& pile) {
-  if (std::hypot(pile.x - sole.centre.x, pile.y - sole.centre.y) > pile.radius + 0.3) return false;
-  return plan_distance(sole, pile) < pile.radius;
+// How far inside a pile's plate the sole reaches seen from above (radius - plan distance);
+// <= 0 when it is not over the plate.
+double over_pile(const Sole& sole, const planner::Pile& pile) {
+  if (std::hypot(pile.x - sole.centre.x, pile.y - sole.centre.y) > pile.radius + 0.3) return 0.0;
+  return pile.radius - plan_distance(sole, pile);
+}
+
+// Depth of one sole in the ground or a pile (0 when clear).
+double sole_penetration(const Sole& sole, const planner::Piles& piles) {
+  double deepest = std::max(0.0, -sole.bottom);  // the ground
+  for (const planner::Pile& pile : piles)
+    if (const double inside = over_pile(sole, pile); inside > 0.0)
+      deepest = std::max(deepest, std::min(pile.height - sole.bottom, inside));
+  return deepest;
 }
 
 struct JerkTracker {
@@ -99,13 +110,8 @@ double foot_penetration(const Performance& perf, const DancerPoses& p) {
   double deepest = 0.0;
   for (int leg = 0; leg < 4; ++leg) {
     const int d = dancer_of_leg(leg);
-    const Skeleton& s = perf.skeleton(d);
-    const Sole sole = sole_of(s, p.world[d][leg % 2 == 0 ? kLAnkle : kRAnkle]);
-    deepest = std::max(deepest, -sole.bottom);  // the ground
-    for (const planner::Pile& pile : perf.piles())
-      if (over_pile(sole, pile))
-        deepest = std::max(
-            deepest, std::min(pile.height - sole.bottom, pile.radius - plan_distance(sole, pile)));
+    const Sole sole = sole_of(perf.skeleton(d), p.world[d][leg % 2 == 0 ? kLAnkle : kRAnkle]);
+    deepest = std::max(deepest, sole_penetration(sole, perf.piles()));
   }
   return deepest;
 }
@@ -162,14 +168,14 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
           }
         r.sole_outside_plate += outside;
       }
+      r.penetration_mm = std::max(r.penetration_mm, 1e3 * sole_penetration(sole, piles));
       if (f.planted) continue;
       const Swing& w = perf.swings()[f.swing];
       for (std::size_t k = 0; k < piles.size(); ++k)
-        if (k != w.from && k != w.to && over_pile(sole, piles[k]))
+        if (k != w.from && k != w.to && over_pile(sole, piles[k]) > 0.0)
           r.min_swing_clearance_m =
               std::min(r.min_swing_clearance_m, sole.bottom - piles[k].height);
     }
-    r.penetration_mm = std::max(r.penetration_mm, 1e3 * foot_penetration(perf, p));
 
     // Joint limits
     for (int d = 0; d < 2; ++d)

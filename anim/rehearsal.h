@@ -2,9 +2,8 @@
 // Rehearsal: the animator performs a plan before it is used and asks the planner to go round
 // the steps it cannot perform cleanly (a joint past its limit, a limb out of reach, a sole more
 // than 1 mm into a pile, the dancers' bodies touching), then performs the new plan, for a few
-// rounds. The planner's
-// legality conditions cannot see these: they depend on the whole posture, not on the piles
-// alone. docs/anim.md, "Rehearsal".
+// rounds. The planner's legality conditions cannot see these: they depend on the whole
+// posture, not on the piles alone. docs/anim.md, "Rehearsal".
 
 #include <cstddef>
 #include <utility>

@@ -35,7 +35,7 @@ struct CostWeights {
   double climb = 0.5;
   double posture = 0.2;
   // Off by default: the paper's cost, and its speed (the per-leg heuristic cannot see this
-  // term, so weighted A* expands 50-100x more nodes with it; docs/planner.md, Benchmark). Shot
+  // term, so weighted A* expands 40-300x more nodes with it; docs/planner.md, Benchmark). Shot
   // files, whose plans are animated, turn it on (lion.costs.connection, default kShotConnection).
   double connection = 0.0;
   static constexpr double kShotConnection = 3.0;

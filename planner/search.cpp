@@ -206,9 +206,16 @@ struct Planner::Impl {
     return sum;
   }
 
+  // `base` plus the soft costs of standing in q, added in that order; the connection term only
+  // when it is on (the paper's cost pays nothing for it in the hot path).
+  double plus_soft_costs(double base, const Configuration& q) const {
+    double c = base + costs.posture * posture_cost(field.piles(), field.limits(), q);
+    if (costs.connection != 0.0) c += costs.connection * connection_cost(field.piles(), q);
+    return c;
+  }
+
   double move_cost(PileIndex from, PileIndex to, const Configuration& next) const {
-    return edge_cost(from, to) + costs.posture * posture_cost(field.piles(), field.limits(), next) +
-           costs.connection * connection_cost(field.piles(), next);
+    return plus_soft_costs(edge_cost(from, to), next);
   }
 
   std::uint32_t add_node(std::uint64_t key, std::uint32_t from, double cost, double estimate) {
@@ -268,9 +275,7 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
     // BFP orders by the paper's goodness: distance to the goal plus posture, ignoring the past.
     if (greedy) {
       Configuration q = Configuration::from_key(keys[n]);
-      return costs.distance * straight_distance(q, goal) +
-             costs.posture * posture_cost(piles, limits, q) +
-             costs.connection * connection_cost(piles, q);
+      return plus_soft_costs(costs.distance * straight_distance(q, goal), q);
     }
     return g[n] + weight * h[n];
   };
