@@ -57,8 +57,15 @@ constexpr Vec3 kHandle{-0.08, 0.15, -0.16};
 // kGripSoft).
 constexpr double kGripSoft = 0.88;
 constexpr double kGripMax = 0.98;
-constexpr double kGripHeight = 0.08;       // above the head dancer's pelvis joint, in its frame
-constexpr double kGripBack = 0.30;         // direction (-0.30, +-0.954) round the waist
+// The grips: the back of the head dancer's belt, 41 degrees either side of the spine (direction
+// (-0.75, +-0.66) round the waist), 0.12 above the hip joints (the waist capsule spans 0-0.21;
+// much higher, the chest's capsule would push the hands off). Nearer the tail dancer than the
+// flanks by about 0.1 m, and level with its hands when it bends forward: measured on the
+// generated layouts, the hands are off the waist in about half as many samples as with grips on
+// the flanks at hip height (docs/anim.md, "Coordination").
+constexpr double kGripHeight = 0.12;  // above the head dancer's pelvis joint, in its frame
+constexpr double kGripBack = 0.75;
+constexpr double kHandClear = 0.004;  // hand targets kept this far clear of the other body
 constexpr double kClearanceSearch = 0.04;  // tail posture search: body distance kept
 constexpr int kSearchPasses = 2;
 
@@ -356,7 +363,9 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
 // Grip points on the head dancer's waist, for its pelvis transform.
 std::array<Vec3, 2> grip_points(const Skeleton& head, const Skeleton& tail,
                                 const Transform& head_pelvis) {
-  const double g = waist_radius(head) + hand_radius(tail) + 0.005;
+  // Far enough out that clear_of leaves a hand on its grip alone (its push is 0 from 2
+  // kHandClear beyond the contact).
+  const double g = waist_radius(head) + hand_radius(tail) + 2.0 * kHandClear;
   const double side = std::sqrt(1.0 - kGripBack * kGripBack);
   std::array<Vec3, 2> out;
   for (int k = 0; k < 2; ++k)
@@ -494,7 +503,6 @@ void guard_hips(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sol
 // A hand target pushed out of the head dancer's capsules: for each part with the hand's centre
 // nearer its segment than need = radius + hand radius + kHandClear, the target moves out along
 // the normal by smax(need - distance, 0) (C1, width kHandClear).
-constexpr double kHandClear = 0.004;
 Vec3 clear_of(const Body& other, double hand_r, Vec3 p) {
   for (const Capsule& c : other) {
     const Vec3 ab = c.b - c.a;
@@ -1000,9 +1008,10 @@ void Performance::build_keys() {
   };
 
   // Each key is chosen in order by a deterministic grid search over the free parameters of
-  // the trunk, scoring the poses the key makes at its own time and at four moments of the step
-  // that leads into it (so that the in-betweens are checked too): joint limits and reach are
-  // hard (1e6 each), then body contact, the tail's grip, and a preference for the plain rule.
+  // the trunk, scoring the poses the key makes at its own time and at seven moments of the step
+  // that leads into it (in the second pass, of the step that leaves it too), so that the
+  // in-betweens are checked: joint limits and reach are hard (1e6 each), then body contact, the
+  // tail's grip, and a preference for the plain rule.
   const double T = rhythm_.step_seconds();
   bool both_sides = false;  // second pass: the step leaving the key is scored too
   auto moments = [&](std::size_t i) {
@@ -1013,25 +1022,32 @@ void Performance::build_keys() {
     }
     return ts;
   };
+  // In the second pass the head dancer's key also answers for the tail dancer's grip and for
+  // the contact of the two bodies (the dancers coordinate: a head dancer below its partner
+  // stands taller, one above it sits lower), scored against the tail dancer's keys of the
+  // first pass. Bodies that touch (hands and forearms excepted) are hard, like joint limits.
   auto score = [&](std::size_t i, int d) {
     double cost = 0.0;
+    const bool both = d == kTailDancer || both_sides;
     for (double t : moments(i)) {
-      const DancerPoses p = evaluate(t, d == kTailDancer);
+      const DancerPoses p = evaluate(t, both);
       cost += 1e6 * (p.unreached_by[d] + double(check_limits(p.pose[d]).size()));
       for (int side = 0; side < 2; ++side)
         cost += 1e3 * std::pow(std::max(0.0, p.heel_raise[2 * d + side] - kHeelComfort), 2.0);
-      if (d == kTailDancer) {
+      if (both) {
+        cost += 1e3 * p.grip_gap * p.grip_gap;
         const Body hb = body_capsules(skeletons_[0], p.world[0]);
         const Body tb = body_capsules(skeletons_[1], p.world[1]);
         for (int part = 0; part < kBodyPartCount; ++part) {
           const bool hand = part == kPartLHand || part == kPartRHand || part == kPartLForearm ||
                             part == kPartRForearm;
           const double need = hand ? 0.0 : kClearanceSearch;
-          for (int other = 0; other < kBodyPartCount; ++other)
-            cost +=
-                1e5 * std::pow(std::max(0.0, need - capsule_distance(tb[part], hb[other])), 2.0);
+          for (int other = 0; other < kBodyPartCount; ++other) {
+            const double gap = capsule_distance(tb[part], hb[other]);
+            cost += 1e5 * std::pow(std::max(0.0, need - gap), 2.0);
+            if (!hand && gap < 0.0) cost += 1e6;
+          }
         }
-        cost += 1e3 * p.grip_gap * p.grip_gap;
       }
     }
     return cost;
@@ -1064,6 +1080,8 @@ void Performance::build_keys() {
     }
     // Tail dancer: how far it bends forward, how far its pelvis leans ahead of its feet, how much
     // lower it sits; hands within easy reach of the waist, every part clear of the head dancer.
+    // (Standing taller, dip -0.05, kept the hands on the waist a little more often, 6.1 % of the
+    // samples off instead of 7.5 %, but let the chests touch between the scored moments.)
     const double tk = skeletons_[kTailDancer].scale();
     for (std::size_t i = 0; i < n; ++i) {
       double best = kInf;

@@ -18,6 +18,11 @@ struct Limits {
   // L5: head dancer's feet midpoint H to tail dancer's T.
   double min_separation = 0.7;
   double max_separation = 1.6;
+  // Shot files, whose plans are animated and rehearsed, let the dancers stand closer
+  // (lion.limits.min_separation, default kShotMinSeparation): the tail dancer's hands then stay
+  // on the waist more often, and the rehearsal replans the few steps where the animator's joint
+  // ranges cannot take it (docs/planner.md, Limits).
+  static constexpr double kShotMinSeparation = 0.6;
   // Optional, stricter (off when infinite): the swinging foot must clear every plate it passes
   // over; a step is illegal when a pile under its path rises more than this above the higher
   // of the two plates it joins.

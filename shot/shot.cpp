@@ -254,7 +254,7 @@ class Reader : public detail::FieldReader {
         {"min_separation", &planner::Limits::min_separation},
         {"max_separation", &planner::Limits::max_separation},
     };
-    planner::Limits limits;
+    planner::Limits limits = shot_limits();
     for (const Field& f : kFields)
       if (const JsonValue* x = v.find(f.name))
         limits.*f.member = positive_number(*x, pointer_append(pointer, f.name));

@@ -41,11 +41,18 @@ inline planner::CostWeights shot_costs() {
   return c;
 }
 
+// The planner's limits for shot files: the dancers may stand closer than the library's default.
+inline planner::Limits shot_limits() {
+  planner::Limits l;
+  l.min_separation = planner::Limits::kShotMinSeparation;
+  return l;
+}
+
 struct PlannerInput {
   planner::Piles piles;
   planner::Configuration start;
   planner::Configuration goal;
-  planner::Limits limits;
+  planner::Limits limits = shot_limits();
   // The planner's costs with the connection term on: an animated lion stays in one piece.
   planner::CostWeights costs = shot_costs();
 };

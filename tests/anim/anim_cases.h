@@ -36,8 +36,8 @@ inline PlanCase plan_case(planner::LayoutKind kind, std::uint64_t seed) {
   return c;
 }
 
-// What a user gets: the plan with a shot file's default costs (the connection term on),
-// rehearsed.
+// What a user gets: the plan with a shot file's default limits and costs (the dancers may
+// stand closer, the connection term on), rehearsed.
 struct ConnectedCase : PlanCase {
   Rehearsal rehearsal;
 };
@@ -45,7 +45,7 @@ inline ConnectedCase connected_case(planner::LayoutKind kind, std::uint64_t seed
   ConnectedCase c;
   c.name = std::string(planner::layout_name(kind)) + " seed " + std::to_string(seed);
   c.layout = planner::generate_layout({kind, 0, seed, 0});
-  planner::Planner planner(c.layout.piles, planner::Limits{}, shot::shot_costs());
+  planner::Planner planner(c.layout.piles, shot::shot_limits(), shot::shot_costs());
   c.rehearsal = rehearse(planner, c.layout.start, c.layout.goal, {}, {});
   c.plan = c.rehearsal.plan;
   return c;

@@ -61,13 +61,13 @@ TEST(Quality, AllBarsOnGeneratedLayouts) {
 }
 
 // The tail dancer's hands reach the head dancer's waist (grip gap 0) wherever the grip is
-// reachable with this skeleton: a straight lion on level plates up to 1.0 m between the
-// feet midpoints, and up to 0.9 m with the head dancer up to 0.3 m higher (docs/anim.md,
-// "Tail posture"; with the head dancer lower the hands stop a few mm short). Beyond, the gap
-// grows (about 0.1 m at 1.2 m).
+// reachable with this skeleton, the head dancer's key helping (docs/anim.md, "Coordination"): a
+// straight lion up to 1.15 m between the feet midpoints with the head dancer level or up to
+// 0.3 m higher, and up to 1.05 m with it up to 0.3 m lower (measured: every case to 1.3 m within
+// 7 mm). Beyond, the gap grows (over 0.1 m at 1.6 m).
 TEST(Quality, GripReachesTheWaist) {
-  for (double dz : {0.0, 0.15, 0.3})
-    for (double s = 0.7; s <= (dz == 0.0 ? 1.0 : 0.9) + 1e-9; s += 0.05) {
+  for (double dz : {-0.3, -0.15, 0.0, 0.15, 0.3})
+    for (double s = 0.6; s <= (dz < 0.0 ? 1.05 : 1.15) + 1e-9; s += 0.05) {
       const planner::Piles piles{{0.5 * s, 0.25, 1.5 + dz},
                                  {0.5 * s, -0.25, 1.5 + dz},
                                  {-0.5 * s, 0.25, 1.5},
@@ -88,10 +88,10 @@ TEST(Quality, GripReachesTheWaist) {
   EXPECT_DOUBLE_EQ(apart.grip_off_fraction, 1.0) << "hands off in every sample";
 }
 
-// What users get (a shot file's costs, rehearsed plans), per layout kind, seeds 1-6: every
-// bar, and the hands on the waist far more often than on the paper's plans (59 % of the samples
-// off the waist there; docs/anim.md, "Status"). Measured: 26 % over the 24 plans, at most 59 %
-// in one.
+// What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
+// every bar, and the hands on the waist far more often than on the paper's plans (30 % of the
+// samples off the waist there; docs/anim.md, "Status"). Measured: 7.0 % over the 24 plans, at
+// most 15.8 % in one, at most 11.3 % per kind.
 class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
 
 TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
@@ -111,10 +111,10 @@ TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
     EXPECT_EQ(r.limit_violations, 0) << c.name << " worst " << r.worst_limit_dof;
     EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
     EXPECT_EQ(r.sole_outside_plate, 0) << c.name;
-    EXPECT_LE(r.grip_off_fraction, 0.62) << c.name;
+    EXPECT_LE(r.grip_off_fraction, 0.25) << c.name;
     off += r.grip_off_fraction / 6.0;
   }
-  EXPECT_LE(off, 0.45) << "mean share of samples with the hands off the waist";
+  EXPECT_LE(off, 0.15) << "mean share of samples with the hands off the waist";
 }
 
 INSTANTIATE_TEST_SUITE_P(

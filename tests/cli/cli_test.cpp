@@ -312,12 +312,12 @@ TEST(CliPiles, GeneratedGridIsPlannable) {
   EXPECT_EQ(read_file(dir / "x.json"), read_file(dir / "y.json"));
 }
 
-// `plan` rehearses by default: on grid seed 4 the animator cannot perform one of the
+// `plan` rehearses by default: on competition seed 3 the animator cannot perform one of the
 // planner's steps cleanly, so the plan printed is replanned round it (what animate and render
 // use); --no-rehearsal prints the planner's own.
 TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
   TempDir dir;
-  Result r = run(dir.path(), {"piles", "--layout", "grid", "--seed", "4", "-o", "q.json"});
+  Result r = run(dir.path(), {"piles", "--layout", "competition", "--seed", "3", "-o", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
   r = run(dir.path(), {"plan", "q.json", "--json"});
   ASSERT_EQ(r.code, 0) << describe(r);

@@ -81,7 +81,8 @@ TEST(ParseShot, MinimalFileTakesDefaults) {
   EXPECT_EQ(in.limits.min_spread, d.min_spread);
   EXPECT_EQ(in.limits.max_spread, d.max_spread);
   EXPECT_EQ(in.limits.max_height_gap, d.max_height_gap);
-  EXPECT_EQ(in.limits.min_separation, d.min_separation);
+  EXPECT_EQ(in.limits.min_separation, planner::Limits::kShotMinSeparation);  // closer for shots
+  EXPECT_LT(planner::Limits::kShotMinSeparation, d.min_separation);
   EXPECT_EQ(in.limits.max_separation, d.max_separation);
   EXPECT_TRUE(std::isinf(in.limits.max_swing_lift));
   const planner::CostWeights c = shot_costs();
