@@ -65,7 +65,7 @@ constexpr double kGripMax = 0.98;
 // the flanks at hip height (docs/anim.md, "Coordination").
 constexpr double kGripHeight = 0.12;  // above the head dancer's pelvis joint, in its frame
 constexpr double kGripBack = 0.75;
-constexpr double kHandClear = 0.004;  // hand targets kept this far clear of the other body
+constexpr double kHandClear = 0.004;       // hand targets kept this far clear of the other body
 constexpr double kClearanceSearch = 0.04;  // tail posture search: body distance kept
 constexpr int kSearchPasses = 2;
 
