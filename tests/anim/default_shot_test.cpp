@@ -31,11 +31,10 @@ TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
   EXPECT_EQ(r.ik_failures, 0);
   EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
   EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
-  // Measured 22.5 % (77 % with the old [0.7, 1.6] m and a start two rows apart); the gaps left
-  // (<= 0.21 m) are mostly in the steps where the head dancer stands 0.1-0.4 m lower, the
-  // rest in those with it about 0.3 m higher.
-  EXPECT_LE(r.grip_off_fraction, 0.30);
-  EXPECT_LE(r.max_grip_gap_mm, 250.0);
+  // Measured 8.3 %, worst gap 98 mm (19.9 % and 0.20 m with the grips on the flanks, 77 % with
+  // the old [0.7, 1.6] m and a start two rows apart).
+  EXPECT_LE(r.grip_off_fraction, 0.12);
+  EXPECT_LE(r.max_grip_gap_mm, 150.0);
 }
 
 }  // namespace
