@@ -62,7 +62,7 @@ constexpr double kGripMax = 0.98;
 // much higher, the chest's capsule would push the hands off). Nearer the tail dancer than the
 // flanks by about 0.1 m, and level with its hands when it bends forward: measured on the
 // generated layouts, the hands are off the waist in about half as many samples as with grips on
-// the flanks at hip height (docs/anim.md, "Coordination").
+// the flanks at hip height (docs/anim.md, "Posture rules", Arms).
 constexpr double kGripHeight = 0.12;  // above the head dancer's pelvis joint, in its frame
 constexpr double kGripBack = 0.75;
 constexpr double kHandClear = 0.004;       // hand targets kept this far clear of the other body
