@@ -397,13 +397,34 @@ double soft_reach(Vec3 shoulder, double reach, Vec3& target) {
 constexpr double kGripFit = 0.85;
 constexpr double kTailPelvisShare = 0.35;
 constexpr double kTailHeadShare = -0.55;
-constexpr double kBendMax = 80.0 * kDegree;  // trunk pitch, pelvis + chest
+constexpr double kBendMax = 90.0 * kDegree;  // trunk pitch, pelvis + chest
 constexpr double kBendSoft = 4.0 * kDegree;
 constexpr double kArmFlexMax = 150.0 * kDegree;
 // Golden section and bisection rounds: resolution ~1e-7 degrees, so that the bend is smooth in t
 // to well below what a velocity check at a 1e-5 s step sees (C1 motion).
 constexpr int kFitRounds = 40;
+//  0. Aim (first): the chest bends sideways so that the shoulders' midpoint S moves kAimShare of
+//     the way to the grips' midpoint G across the heading: with y the sideways component and
+//     h = |chest -> S| and the aim y* = y_S + kAimShare (y_G - y_S), sin(roll) -= (y* - y_S) / h
+//     (S moves by -h sin(roll) for any bend), kept inside +-0.9 by soft_limit, two fixed rounds. A
+//     partner off to one side is reached with the shoulders, not by one arm across the body.
+constexpr double kAimShare = 0.8;
+constexpr double kAimFrom = 0.10;  // metres of sideways offset left to the arms
+constexpr double kAimSoft = 0.03;
+void aim_tail_chest(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips) {
+  const Vec3 left = rotate(rot_z(k.yaw), {0.0, 1.0, 0.0});
+  const Vec3 mid_offset = 0.5 * (tail.offsets[kLShoulder] + tail.offsets[kRShoulder]);
+  const double h = length(mid_offset);
+  auto y_s = [&] { return dot(chest_world(tail, k).apply(mid_offset), left); };
+  const double y0 = y_s();
+  const double off = dot(0.5 * (grips[0] + grips[1]), left) - y0;
+  const double want = y0 + kAimShare * (smooth_max(off - kAimFrom, 0.0, kAimSoft) -
+                                        smooth_max(-off - kAimFrom, 0.0, kAimSoft));
+  for (int round = 0; round < 2; ++round)
+    k.chest_roll = det_asin(soft_limit(det_sin(k.chest_roll) - (want - y_s()) / h, {-1.0, 1.0}));
+}
 void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips) {
+  aim_tail_chest(tail, k, grips);
   const double bend = k.pelvis_pitch + k.chest_pitch;
   auto bent = [&](double e) {
     KeyPosture q = k;
@@ -546,6 +567,22 @@ Vec3 clear_arm(const Skeleton& tail, const Body& other, Vec3 shoulder, Vec3 hand
   return pole;
 }
 
+// Shoulder flexion guard: the shoulder-hand direction v (chest frame) keeps its flexion f (the
+// angle from hanging down, forwards over the head; beyond 180 degrees is past overhead) below
+// kHandFlexMax, smin(f, kHandFlexMax, kHandFlexSoft), turning in the sagittal plane with its
+// length and sideways part kept: the elbow then stays inside the shoulder's 180 degrees where
+// a grip rises above a trunk that is bent far (the gap is reported).
+constexpr double kHandFlexMax = 160.0 * kDegree;
+constexpr double kHandFlexSoft = 10.0 * kDegree;
+Vec3 flex_limited(Vec3 v) {
+  double f = det_atan2(v.x, -v.z);
+  if (f < -0.5 * kPi) f += 2.0 * kPi;
+  const double g = smooth_min(f, kHandFlexMax, kHandFlexSoft);
+  if (g == f) return v;
+  const double r = std::sqrt(v.x * v.x + v.z * v.z);
+  return {r * det_sin(g), v.y, -r * det_cos(g)};
+}
+
 // Arms of the tail dancer towards the grips (kept within reach and clear of the head dancer);
 // elbows down and out.
 void tail_arm_targets(const Skeleton& tail, const KeyPosture& k, const std::array<Vec3, 2>& grips,
@@ -558,7 +595,11 @@ void tail_arm_targets(const Skeleton& tail, const KeyPosture& k, const std::arra
   for (int side = 0; side < 2; ++side) {
     const Vec3 shoulder = chest.apply(tail.offsets[side == 0 ? kLShoulder : kRShoulder]);
     t.hand[side] = grips[side];
-    gap = std::max(gap, soft_reach(shoulder, tail.arm(), t.hand[side]));
+    soft_reach(shoulder, tail.arm(), t.hand[side]);
+    t.hand[side] =
+        shoulder + rotate(chest.rotation,
+                          flex_limited(rotate(conjugate(chest.rotation), t.hand[side] - shoulder)));
+    gap = std::max(gap, length(grips[side] - t.hand[side]));
     t.hand[side] = clear_of(head_body, hand_r, t.hand[side]);
     t.elbow_pole[side] = clear_arm(tail, head_body, shoulder, t.hand[side],
                                    Vec3{0.0, 0.0, -1.0} + (side == 0 ? 0.6 : -0.6) * left);
@@ -1068,7 +1109,7 @@ void Performance::build_keys() {
       double best = kInf;
       KeyPosture chosen = keys_[i][kHeadDancer];
       for (double dip : {0.0, -0.04, 0.04, -0.08, 0.08})
-        for (double shift : {0.0, -0.06, 0.06, -0.12, 0.12}) {
+        for (double shift : {0.0, -0.06, 0.06, -0.12, 0.12, -0.2}) {
           keys_[i][kHeadDancer] = trunk(i, kHeadDancer, 0.0, shift * hk, dip * hk);
           const double cost = score(i, kHeadDancer) + 10.0 * (dip * dip + shift * shift);
           if (cost < best) {
@@ -1086,7 +1127,7 @@ void Performance::build_keys() {
     for (std::size_t i = 0; i < n; ++i) {
       double best = kInf;
       KeyPosture chosen = keys_[i][kTailDancer];
-      for (int b = 0; b <= 2; ++b)
+      for (int b = 0; b <= 3; ++b)
         for (double shift : {0.0, -0.1, -0.2, 0.1, 0.2, 0.3})
           for (double dip : {0.0, 0.05, 0.1}) {
             const double bend = (20.0 + 20.0 * b) * kDegree;

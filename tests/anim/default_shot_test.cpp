@@ -9,6 +9,7 @@
 
 #include "anim/performance.h"
 #include "anim/quality.h"
+#include "anim/rehearsal.h"
 #include "planner/search.h"
 #include "shot/shot.h"
 
@@ -18,9 +19,14 @@ namespace {
 TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
   const shot::Shot shot = shot::load_shot(LIONDANCE_SOURCE_DIR "/scenes/default.json");
   const shot::PlannerInput& in = shot.planner;
-  const planner::Plan plan =
-      planner::Planner(in.piles, in.limits, in.costs).plan(in.start, in.goal);
+  // Rehearsed, as `render` and `animate` plan it (pipeline/plan_cache.cpp).
+  planner::Planner planner(in.piles, in.limits, in.costs);
+  const Rehearsal rehearsal = rehearse(planner, in.start, in.goal, {}, shot.animation.rhythm);
+  const planner::Plan& plan = rehearsal.plan;
   ASSERT_EQ(plan.status, planner::PlanStatus::kFound) << plan.reason;
+  std::cout << plan.configurations.size() - 1 << " steps, " << rehearsal.rounds
+            << " replan rounds, " << rehearsal.first_faulty_samples
+            << " faulty samples in the planner's own plan\n";
   const Performance perf(in.piles, plan.configurations, shot.animation.rhythm);
   QualityOptions options;
   options.fps = shot.animation.fps;
@@ -31,10 +37,11 @@ TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
   EXPECT_EQ(r.ik_failures, 0);
   EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
   EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
-  // Measured 8.3 %, worst gap 98 mm (19.9 % and 0.20 m with the grips on the flanks, 77 % with
+  // Measured 4.0 %, worst gap 87 mm, 26 steps after 2 replan rounds (8.3 % and 98 mm with the
+  // trunk bending at most 80 degrees, 19.9 % and 0.20 m with the grips on the flanks, 77 % with
   // the old [0.7, 1.6] m and a start two rows apart).
-  EXPECT_LE(r.grip_off_fraction, 0.12);
-  EXPECT_LE(r.max_grip_gap_mm, 150.0);
+  EXPECT_LE(r.grip_off_fraction, 0.06);
+  EXPECT_LE(r.max_grip_gap_mm, 120.0);
 }
 
 }  // namespace

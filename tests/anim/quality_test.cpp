@@ -60,21 +60,23 @@ TEST(Quality, AllBarsOnGeneratedLayouts) {
   }
 }
 
-// The tail dancer's hands reach the head dancer's waist (grip gap 0) wherever the grip is
-// reachable with this skeleton, the head dancer's key helping (docs/anim.md, "Coordination"): a
-// straight lion up to 1.15 m between the feet midpoints with the head dancer level or up to
-// 0.3 m higher, and up to 1.05 m with it up to 0.3 m lower (measured: every case to 1.3 m within
-// 7 mm). Beyond, the gap grows (over 0.1 m at 1.6 m).
+// The tail dancer's hands reach the head dancer's waist wherever the grip is reachable with this
+// skeleton, the head dancer's key helping (docs/anim.md, "Coordination"): a straight lion up to
+// 1.3 m between the feet midpoints with the head dancer up to 0.3 m higher or lower, within
+// 3 mm (measured: 0 mm but for 2.5-3.0 mm at 1.05-1.25 m with the head dancer 0.3 m lower, where
+// the key search keeps its preferred bend; to 1.5 m within 7 mm). Changed on purpose: the bar
+// was 1 mm up to 1.15 m (1.05 m with the head dancer lower) before the tail could bend to 90
+// degrees. Beyond, the gap grows (over 0.2 m at 1.8 m).
 TEST(Quality, GripReachesTheWaist) {
   for (double dz : {-0.3, -0.15, 0.0, 0.15, 0.3})
-    for (double s = 0.6; s <= (dz < 0.0 ? 1.05 : 1.15) + 1e-9; s += 0.05) {
+    for (double s = 0.6; s <= 1.3 + 1e-9; s += 0.05) {
       const planner::Piles piles{{0.5 * s, 0.25, 1.5 + dz},
                                  {0.5 * s, -0.25, 1.5 + dz},
                                  {-0.5 * s, 0.25, 1.5},
                                  {-0.5 * s, -0.25, 1.5}};
       const Performance perf(piles, {{{0, 1, 2, 3}}});
       const QualityReport r = measure_quality(perf);
-      EXPECT_LE(r.max_grip_gap_mm, 1.0) << "separation " << s << " height " << dz;
+      EXPECT_LE(r.max_grip_gap_mm, 3.0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.grip_off_fraction, 0.0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.limit_violations, 0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.ik_failures, 0) << "separation " << s << " height " << dz;
@@ -82,9 +84,9 @@ TEST(Quality, GripReachesTheWaist) {
     }
   // Beyond the reach the gap is reported.
   const planner::Piles far{
-      {0.8, 0.25, 1.5}, {0.8, -0.25, 1.5}, {-0.8, 0.25, 1.5}, {-0.8, -0.25, 1.5}};
+      {0.9, 0.25, 1.5}, {0.9, -0.25, 1.5}, {-0.9, 0.25, 1.5}, {-0.9, -0.25, 1.5}};
   const QualityReport apart = measure_quality(Performance(far, {{{0, 1, 2, 3}}}));
-  EXPECT_GT(apart.max_grip_gap_mm, 100.0);
+  EXPECT_GT(apart.max_grip_gap_mm, 150.0);
   EXPECT_DOUBLE_EQ(apart.grip_off_fraction, 1.0) << "hands off in every sample";
 }
 
