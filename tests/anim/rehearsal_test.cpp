@@ -51,13 +51,12 @@ TEST(Rehearsal, ACleanPlanIsKept) {
   expect_search_rebuilds(r);
 }
 
-// Competition seed 8 (an ankle past its twist range at a lift-off), quincunx seed 10 (an ankle
-// rolled past its range) and random seed 8 (a hip's twist flipping, limbs out of reach): the
-// planner's own plans have faulty samples, the rehearsed ones meet every bar.
+// Competition seed 8 (an ankle past its twist range at a lift-off): the planner's own plan has
+// faulty samples, the rehearsed one meets every bar. Of the paper's-cost plans of seeds 1-12 of
+// every kind it is the only one left with faults (quincunx seed 10 and random seed 8 perform
+// cleanly since the tail dancer's trunk may come level).
 TEST(Rehearsal, FaultyStepsAreReplannedRound) {
-  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(8)},
-                            std::pair{planner::LayoutKind::kQuincunx, std::uint64_t(10)},
-                            std::pair{planner::LayoutKind::kRandom, std::uint64_t(8)}}) {
+  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(8)}}) {
     const Rehearsed r = rehearsed(kind, seed);
     const std::string name = std::string(planner::layout_name(kind)) + " " + std::to_string(seed);
     ASSERT_EQ(r.own.status, planner::PlanStatus::kFound) << name;
