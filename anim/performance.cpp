@@ -1076,7 +1076,8 @@ void Performance::build_keys() {
       for (int side = 0; side < 2; ++side)
         cost += 1e3 * std::pow(std::max(0.0, p.heel_raise[2 * d + side] - kHeelComfort), 2.0);
       if (both) {
-        cost += 1e3 * p.grip_gap * p.grip_gap;
+        // The linear part makes a few millimetres cost more than leaving the preferred bend.
+        cost += 1e3 * p.grip_gap * p.grip_gap + 20.0 * p.grip_gap;
         const Body hb = body_capsules(skeletons_[0], p.world[0]);
         const Body tb = body_capsules(skeletons_[1], p.world[1]);
         for (int part = 0; part < kBodyPartCount; ++part) {
@@ -1103,7 +1104,8 @@ void Performance::build_keys() {
   // its steps, with all the others set.
   for (int pass = 0; pass < kSearchPasses; ++pass) {
     both_sides = pass > 0;
-    // Head dancer: pelvis height and fore-aft offset around the rule.
+    // Head dancer: pelvis height and fore-aft offset around the rule (-0.2: leaning back
+    // towards a partner far behind).
     const double hk = skeletons_[kHeadDancer].scale();
     for (std::size_t i = 0; i < n; ++i) {
       double best = kInf;

@@ -37,11 +37,11 @@ TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
   EXPECT_EQ(r.ik_failures, 0);
   EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
   EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
-  // Measured 4.0 %, worst gap 87 mm, 26 steps after 2 replan rounds (8.3 % and 98 mm with the
-  // trunk bending at most 80 degrees, 19.9 % and 0.20 m with the grips on the flanks, 77 % with
-  // the old [0.7, 1.6] m and a start two rows apart).
-  EXPECT_LE(r.grip_off_fraction, 0.06);
-  EXPECT_LE(r.max_grip_gap_mm, 120.0);
+  // Measured 2.2 %, worst gap 81 mm, the planner's own 25 steps (8.3 % and 98 mm with the trunk
+  // bending at most 80 degrees, 19.9 % and 0.20 m with the grips on the flanks, 77 % with the
+  // old [0.7, 1.6] m and a start two rows apart).
+  EXPECT_LE(r.grip_off_fraction, 0.04);
+  EXPECT_LE(r.max_grip_gap_mm, 100.0);
 }
 
 }  // namespace

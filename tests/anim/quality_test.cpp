@@ -60,13 +60,11 @@ TEST(Quality, AllBarsOnGeneratedLayouts) {
   }
 }
 
-// The tail dancer's hands reach the head dancer's waist wherever the grip is reachable with this
-// skeleton, the head dancer's key helping (docs/anim.md, "Coordination"): a straight lion up to
-// 1.3 m between the feet midpoints with the head dancer up to 0.3 m higher or lower, within
-// 3 mm (measured: 0 mm but for 2.5-3.0 mm at 1.05-1.25 m with the head dancer 0.3 m lower, where
-// the key search keeps its preferred bend; to 1.5 m within 7 mm). Changed on purpose: the bar
-// was 1 mm up to 1.15 m (1.05 m with the head dancer lower) before the tail could bend to 90
-// degrees. Beyond, the gap grows (over 0.2 m at 1.8 m).
+// The tail dancer's hands reach the head dancer's waist (grip gap 0) wherever the grip is
+// reachable with this skeleton, the head dancer's key helping (docs/anim.md, "Coordination"): a
+// straight lion up to 1.3 m between the feet midpoints with the head dancer up to 0.3 m higher
+// or lower (measured: to 1.5 m within 4 mm; 1.15 m, 1.05 m with the head dancer lower, before
+// the trunk could come level). Beyond, the gap grows (over 0.2 m at 1.8 m).
 TEST(Quality, GripReachesTheWaist) {
   for (double dz : {-0.3, -0.15, 0.0, 0.15, 0.3})
     for (double s = 0.6; s <= 1.3 + 1e-9; s += 0.05) {
@@ -76,7 +74,7 @@ TEST(Quality, GripReachesTheWaist) {
                                  {-0.5 * s, -0.25, 1.5}};
       const Performance perf(piles, {{{0, 1, 2, 3}}});
       const QualityReport r = measure_quality(perf);
-      EXPECT_LE(r.max_grip_gap_mm, 3.0) << "separation " << s << " height " << dz;
+      EXPECT_LE(r.max_grip_gap_mm, 1.0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.grip_off_fraction, 0.0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.limit_violations, 0) << "separation " << s << " height " << dz;
       EXPECT_EQ(r.ik_failures, 0) << "separation " << s << " height " << dz;
@@ -92,8 +90,8 @@ TEST(Quality, GripReachesTheWaist) {
 
 // What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
 // every bar, and the hands on the waist far more often than on the paper's plans (20 % of the
-// samples off the waist there; docs/anim.md, "Status"). Measured: 4.5 % over the 24 plans, at
-// most 16.9 % in one, at most 7.7 % per kind (7.0, 15.8 and 11.3 % with the trunk bending at
+// samples off the waist there; docs/anim.md, "Status"). Measured: 4.2 % over the 24 plans, at
+// most 15.0 % in one, at most 7.6 % per kind (7.0, 15.8 and 11.3 % with the trunk bending at
 // most 80 degrees).
 class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
 
