@@ -403,11 +403,13 @@ constexpr double kArmFlexMax = 150.0 * kDegree;
 // Golden section and bisection rounds: resolution ~1e-7 degrees, so that the bend is smooth in t
 // to well below what a velocity check at a 1e-5 s step sees (C1 motion).
 constexpr int kFitRounds = 40;
-//  0. Aim (first): the chest bends sideways so that the shoulders' midpoint S moves kAimShare of
-//     the way to the grips' midpoint G across the heading: with y the sideways component and
-//     h = |chest -> S| and the aim y* = y_S + kAimShare (y_G - y_S), sin(roll) -= (y* - y_S) / h
-//     (S moves by -h sin(roll) for any bend), kept inside +-0.9 by soft_limit, two fixed rounds. A
-//     partner off to one side is reached with the shoulders, not by one arm across the body.
+//  0. Aim (first): the chest bends sideways so that the shoulders' midpoint S takes kAimShare of
+//     the grips' midpoint G's sideways offset beyond kAimFrom: with y the component across the
+//     heading, d = y_G - y_S, h = |chest -> S| and the aim y* = y_S + kAimShare (smax(d -
+//     kAimFrom, 0) - smax(-d - kAimFrom, 0)) (width kAimSoft), sin(roll) -= (y* - y_S) / h (S
+//     moves by -h sin(roll) for any bend), kept inside +-0.9 by soft_limit, two fixed rounds. A
+//     partner off to one side is reached with the shoulders, not by one arm across the body
+//     (docs/anim.md, "Tail posture").
 constexpr double kAimShare = 0.8;
 constexpr double kAimFrom = 0.10;  // metres of sideways offset left to the arms
 constexpr double kAimSoft = 0.03;
