@@ -186,6 +186,10 @@ double smooth_min(double a, double b, double w) {
 double smooth_max(double a, double b, double w) {
   return -smooth_min(-a, -b, w);
 }
+// How far x lies beyond [inside.min, inside.max] (negative below), C1 over width w: 0 inside.
+double soft_excess(double x, DofRange inside, double w) {
+  return smooth_max(x - inside.max, 0.0, w) - smooth_max(inside.min - x, 0.0, w);
+}
 
 // Pelvis constraint, per frame (a pure function of the blended trunk and the foot targets;
 // docs/anim.md, "Pelvis constraint"): every leg's hip-ankle distance inside [n_k, kLegFar] x
@@ -298,8 +302,8 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
         // (a finite difference; regularised where the turn barely changes it).
         const double b_excess =
             t.relax[side] *
-            (smooth_max(e.y - (abduction.max - kAbductionMargin), 0.0, kAbductionMargin) -
-             smooth_max(abduction.min + kAbductionMargin - e.y, 0.0, kAbductionMargin));
+            soft_excess(e.y, {abduction.min + kAbductionMargin, abduction.max - kAbductionMargin},
+                        kAbductionMargin);
         if (b_excess != 0.0) {
           const TwoBoneSolution probe = solve_two_bone(
               root, ankle, s.thigh(), s.shank(), rotate(axis_angle(up, kSwivelProbe), pole), 1.0);
@@ -374,16 +378,15 @@ std::array<Vec3, 2> grip_points(const Skeleton& head, const Skeleton& tail,
   return out;
 }
 
-// Keeps a hand target inside the arm's reach with a soft (C1) limit; returns the gap left.
-double soft_reach(Vec3 shoulder, double reach, Vec3& target) {
+// Keeps a hand target inside the arm's reach with a soft (C1) limit.
+void soft_reach(Vec3 shoulder, double reach, Vec3& target) {
   const Vec3 d = target - shoulder;
   const double r = length(d);
   const double r0 = kGripSoft * reach, w = (kGripMax - kGripSoft) * reach;
-  if (r <= r0) return 0.0;
+  if (r <= r0) return;
   const double x = (r - r0) / w;
   const double r1 = r0 + w * x / (1.0 + x);
   target = shoulder + (r1 / r) * d;
-  return r - r1;
 }
 
 // Tail trunk, per frame (docs/anim.md, "Tail posture"): the tail dancer bends forward beyond its
@@ -420,8 +423,7 @@ void aim_tail_chest(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 
   auto y_s = [&] { return dot(chest_world(tail, k).apply(mid_offset), left); };
   const double y0 = y_s();
   const double off = dot(0.5 * (grips[0] + grips[1]), left) - y0;
-  const double want = y0 + kAimShare * (smooth_max(off - kAimFrom, 0.0, kAimSoft) -
-                                        smooth_max(-off - kAimFrom, 0.0, kAimSoft));
+  const double want = y0 + kAimShare * soft_excess(off, {-kAimFrom, kAimFrom}, kAimSoft);
   for (int round = 0; round < 2; ++round)
     k.chest_roll = det_asin(soft_limit(det_sin(k.chest_roll) - (want - y_s()) / h, {-1.0, 1.0}));
 }

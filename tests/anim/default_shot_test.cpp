@@ -27,7 +27,8 @@ TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
   std::cout << plan.configurations.size() - 1 << " steps, " << rehearsal.rounds
             << " replan rounds, " << rehearsal.first_faulty_samples
             << " faulty samples in the planner's own plan\n";
-  const Performance perf(in.piles, plan.configurations, shot.animation.rhythm);
+  // The rehearsal's own searches rebuild the performance it measured (as the plan cache does).
+  const Performance perf(in.piles, plan.configurations, shot.animation.rhythm, rehearsal.search);
   QualityOptions options;
   options.fps = shot.animation.fps;
   const QualityReport r = measure_quality(perf, options);
