@@ -44,10 +44,7 @@ constexpr double kHeelStart = 32.0 * kDegree;  // dorsiflexion where the heel st
 constexpr double kHeelRamp = 10.0 * kDegree;
 constexpr double kHeelMax = 75.0 * kDegree;
 constexpr double kKneeOpen = 50.0 * kDegree;  // knee direction at most this far from the toes
-constexpr double kKneeShare = 0.4;
-constexpr double kRollBand =
-    10.0 * kDegree;  // ankle roll guard: from this far inside the range  // share of the shank's
-                     // sideways lean taken by the knee
+constexpr double kKneeShare = 0.4;  // share of the shank's sideways lean taken by the knee
 constexpr double kHeelComfort = 20.0 * kDegree;  // search: heel raises above this cost
 // The lion head in the head dancer's chest frame, and its handles in the lion head's frame
 // (for a 1.75 m dancer; scaled with height).

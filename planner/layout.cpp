@@ -43,9 +43,10 @@
 //
 // Start and goal: near each end, the 14 piles nearest an anchor point 0.6 m in from the end on
 // the lane's centre line are tried as every ordered quadruple; among the legal ones
-// (is_legal) the lowest posture_cost + 4 (1 - cos(facing vs lane direction)) + |cos(each
-// dancer's feet line vs facing)| (feet side by side) + distance of the stance's centre from the
-// anchor wins. The goal uses none of the start's piles.
+// (is_legal) the lowest posture_cost + max(0, connection_cost - 4) (no stance far beyond the
+// tail dancer's reach of the head dancer's waist: reach(q) past 1.5 m) + 4 (1 - cos(facing vs
+// lane direction)) + |cos(each dancer's feet line vs facing)| (feet side by side) + distance of
+// the stance's centre from the anchor wins. The goal uses none of the start's piles.
 //
 // Solvable: Planner(piles, limits).plan(start, goal) with the default options and at most
 // 2,000,000 expansions must find a plan, else the next attempt runs with a seed derived from
@@ -124,6 +125,10 @@ constexpr int kAttempts = 16;
 constexpr std::size_t kMaxExpansions = 2'000'000;
 constexpr double kTallCap = 3.5;
 constexpr double kTallMargin = 0.4;
+// Start and goal: connection_cost up to this is left to the natural-stance terms (reach(q) up to
+// 1.5 m). Scoring all of it moved most layouts' stances, and the paper's-cost plans from them
+// brought the animator joint-limit and body-contact faults it has no answer for yet.
+constexpr double kStanceReachFree = 4.0;
 
 // Random numbers ----------------------------------------------------------------------------
 
@@ -525,8 +530,11 @@ std::optional<Configuration> pick_stance(const Piles& piles, const Limits& limit
           Vec2 tail = 0.5 * (piles[c].ground() + piles[e].ground());
           Vec2 centre = 0.5 * (head + tail) - anchor;
           Vec2 facing = unit(head - tail);
-          // Natural stances: facing along the lane, each dancer's feet side by side across it.
-          double score = posture_cost(piles, limits, q) + 4.0 * (1.0 - dot(facing, dir)) +
+          // Natural stances: facing along the lane, each dancer's feet side by side across it,
+          // the dancers within reach of each other.
+          double score = posture_cost(piles, limits, q) +
+                         std::max(0.0, connection_cost(piles, q) - kStanceReachFree) +
+                         4.0 * (1.0 - dot(facing, dir)) +
                          std::abs(dot(unit(piles[a].ground() - piles[b].ground()), facing)) +
                          std::abs(dot(unit(piles[c].ground() - piles[e].ground()), facing)) +
                          std::sqrt(dot(centre, centre));

@@ -312,8 +312,8 @@ TEST(CliPiles, GeneratedGridIsPlannable) {
   EXPECT_EQ(read_file(dir / "x.json"), read_file(dir / "y.json"));
 }
 
-// `plan` rehearses by default: on competition seed 3 the animator cannot perform two of the
-// planner's steps cleanly, so the plan printed is replanned round them (what animate and render
+// `plan` rehearses by default: on competition seed 3 the animator cannot perform one of the
+// planner's steps cleanly, so the plan printed is replanned round it (what animate and render
 // use); --no-rehearsal prints the planner's own.
 TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
   TempDir dir;
@@ -335,7 +335,7 @@ TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
 
   r = run(dir.path(), {"plan", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 2 steps, 0 faulty samples left"))
+  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 1 step, 0 faulty samples left"))
       << describe(r);
   r = run(dir.path(), {"animate", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
