@@ -16,13 +16,28 @@ namespace {
 // A sole this deep in a pile or the ground is faulty (the quality bar is 1 mm).
 constexpr double kPenetrationFault = 0.001;
 
-std::vector<StepFaults> faults_of(const Performance& performance, double rate) {
-  std::vector<StepFaults> out;
+// One pass of samples: the faulty steps, and the steps where the tail dancer's hands are off the
+// head dancer's waist (QualityReport::kGripOffMm).
+struct Performed {
+  std::vector<StepFaults> faults;
+  std::vector<StepFaults> off_waist;
+};
+
+void count(std::vector<StepFaults>& per_step, std::size_t step) {
+  if (per_step.empty() || per_step.back().step != step) per_step.push_back({step, 0});
+  ++per_step.back().samples;
+}
+
+Performed perform(const Performance& performance, double rate) {
+  Performed out;
   const int samples = int(performance.duration() * rate);
   std::size_t step = 0;
   for (int i = 0; i <= samples; ++i) {
     const double t = i / rate;
     const DancerPoses p = performance.pose_at(t);
+    while (step + 1 < performance.steps() && performance.step_begin(step + 1) <= t)
+      ++step;
+    if (1e3 * p.grip_gap > QualityReport::kGripOffMm) count(out.off_waist, step);
     bool faulty = p.unreached > 0 || !check_limits(p.pose[kHeadDancer]).empty() ||
                   !check_limits(p.pose[kTailDancer]).empty() ||
                   foot_penetration(performance, p) > kPenetrationFault;
@@ -31,11 +46,7 @@ std::vector<StepFaults> faults_of(const Performance& performance, double rate) {
       const Body tail = body_capsules(performance.skeleton(kTailDancer), p.world[kTailDancer]);
       faulty = body_distance(head, tail).distance < 0.0;
     }
-    if (!faulty) continue;
-    while (step + 1 < performance.steps() && performance.step_begin(step + 1) <= t)
-      ++step;
-    if (out.empty() || out.back().step != step) out.push_back({step, 0});
-    ++out.back().samples;
+    if (faulty) count(out.faults, step);
   }
   return out;
 }
@@ -53,7 +64,7 @@ std::vector<StepFaults> rehearsal_faults(const planner::Piles& piles,
                                          const std::vector<planner::Configuration>& plan,
                                          const Rhythm& rhythm, double rate) {
   if (plan.size() < 2) return {};
-  return faults_of(Performance(piles, plan, rhythm), rate);
+  return perform(Performance(piles, plan, rhythm), rate).faults;
 }
 
 Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& start,
@@ -67,13 +78,15 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
   const Performance performance(piles, r.plan.configurations, rhythm);
   r.search = performance.search();
   if (r.plan.configurations.size() < 2) return r;  // no step to go round
-  std::vector<StepFaults> faults = faults_of(performance, options.rate);
-  r.faulty_samples = r.first_faulty_samples = total(faults);
+  Performed now = perform(performance, options.rate);
+  r.faulty_samples = r.first_faulty_samples = total(now.faults);
+  r.off_waist_samples = r.first_off_waist_samples = total(now.off_waist);
+  Performed kept = now;
 
   planner::Plan latest = r.plan;
-  while (!faults.empty() && r.rounds < options.max_rounds) {
+  while (!now.faults.empty() && r.rounds < options.max_rounds) {
     std::vector<Step> fresh;
-    for (const StepFaults& f : faults) {
+    for (const StepFaults& f : now.faults) {
       const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
       if (std::find(r.unavoidable.begin(), r.unavoidable.end(), s) == r.unavoidable.end())
         fresh.push_back(s);
@@ -96,9 +109,38 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
     r.avoided = std::move(avoid);
     latest = std::move(plan);
     const Performance replanned(piles, latest.configurations, rhythm);
-    faults = faults_of(replanned, options.rate);
-    if (const int n = total(faults); n < r.faulty_samples) {
+    now = perform(replanned, options.rate);
+    if (const int n = total(now.faults); n < r.faulty_samples) {
       r.faulty_samples = n;
+      r.off_waist_samples = total(now.off_waist);
+      kept = now;
+      r.plan = latest;
+      r.search = replanned.search();
+    }
+  }
+
+  // Grip rounds, from the clean plan: the steps where the hands come off the waist (or, when a
+  // replan is faulty, its faulty steps) are gone round as well; a clean plan with fewer samples
+  // off the waist is kept.
+  if (r.faulty_samples > 0) return r;
+  std::vector<Step> avoid = r.avoided;
+  latest = r.plan;
+  now = kept;
+  while (r.off_waist_samples > 0 && r.grip_rounds < options.grip_rounds) {
+    const std::size_t before = avoid.size();
+    for (const StepFaults& f : now.faults.empty() ? now.off_waist : now.faults) {
+      const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
+      if (std::find(avoid.begin(), avoid.end(), s) == avoid.end()) avoid.push_back(s);
+    }
+    if (avoid.size() == before) break;
+    ++r.grip_rounds;
+    planner::Plan plan = planner.plan(start, goal, search, avoid);
+    if (plan.status != planner::PlanStatus::kFound) break;
+    latest = std::move(plan);
+    const Performance replanned(piles, latest.configurations, rhythm);
+    now = perform(replanned, options.rate);
+    if (const int n = total(now.off_waist); now.faults.empty() && n < r.off_waist_samples) {
+      r.off_waist_samples = n;
       r.plan = latest;
       r.search = replanned.search();
     }

@@ -75,7 +75,10 @@ ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
                       {"avoided_steps", rehearsal->avoided.size()},
                       {"unavoidable_steps", rehearsal->unavoidable.size()},
                       {"first_faulty_samples", rehearsal->first_faulty_samples},
-                      {"faulty_samples", rehearsal->faulty_samples}};
+                      {"faulty_samples", rehearsal->faulty_samples},
+                      {"grip_replans", rehearsal->grip_rounds},
+                      {"first_off_waist_samples", rehearsal->first_off_waist_samples},
+                      {"off_waist_samples", rehearsal->off_waist_samples}};
   j["shot"] = shot_file;
   return j;
 }
@@ -211,6 +214,10 @@ int run_plan(const PlanArgs& args) {
           rehearsal->rounds, rehearsal->rounds == 1 ? "" : "s", rehearsal->avoided.size(),
           rehearsal->avoided.size() == 1 ? "" : "s", rehearsal->faulty_samples,
           rehearsal->first_faulty_samples);
+    if (rehearsal && rehearsal->grip_rounds > 0)
+      std::cout << fmt::format(", {} grip replan{}: hands off the waist in {} samples (of {})",
+                               rehearsal->grip_rounds, rehearsal->grip_rounds == 1 ? "" : "s",
+                               rehearsal->off_waist_samples, rehearsal->first_off_waist_samples);
     std::cout << "\n";
   } else {
     std::cout << fmt::format("{}: {} ({}), expanded {}, generated {}, {:.3f} ms\n", shot.file,

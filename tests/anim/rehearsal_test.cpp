@@ -1,13 +1,16 @@
 // Rehearsal: plans the animator cannot perform cleanly are replanned round their faulty steps;
-// clean plans are left alone.
+// clean plans are left alone, but for the grip rounds (the tail dancer's hands on the waist).
 
 #include "anim/rehearsal.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "anim/performance.h"
 #include "anim/quality.h"
 #include "planner/layout.h"
+#include "shot/shot.h"
 #include "tests/anim/anim_cases.h"
 
 namespace liondance::anim {
@@ -19,14 +22,31 @@ struct Rehearsed {
   Rehearsal rehearsal;
 };
 
-// With the paper's cost (no connection term), whose plans for these seeds are known faulty.
+// With the paper's cost (no connection term), whose plans for these seeds are known faulty;
+// without grip rounds, which would replace most of its plans (they use the whole L5 range).
 Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed) {
   Rehearsed r;
   r.layout = planner::generate_layout({kind, 0, seed, 0});
   planner::Planner planner(r.layout.piles, planner::Limits{}, testing::paper_costs());
   r.own = planner.plan(r.layout.start, r.layout.goal);
+  RehearsalOptions options;
+  options.grip_rounds = 0;
+  r.rehearsal = rehearse(planner, r.layout.start, r.layout.goal, {}, {}, options);
+  return r;
+}
+
+// A shot file's limits and costs, with the grip rounds (what users get).
+Rehearsed rehearsed_for_shot(planner::LayoutKind kind, std::uint64_t seed) {
+  Rehearsed r;
+  r.layout = planner::generate_layout({kind, 0, seed, 0});
+  planner::Planner planner(r.layout.piles, shot::shot_limits(), shot::shot_costs());
+  r.own = planner.plan(r.layout.start, r.layout.goal);
   r.rehearsal = rehearse(planner, r.layout.start, r.layout.goal, {}, {});
   return r;
+}
+
+int samples_off_the_waist(const QualityReport& q) {
+  return int(std::lround(q.grip_off_fraction * q.samples));
 }
 
 // The rehearsal hands over the searches of the plan it keeps (animate and render build the
@@ -81,13 +101,52 @@ TEST(Rehearsal, FaultyStepsAreReplannedRound) {
     EXPECT_EQ(q.ik_failures, 0) << name;
     EXPECT_EQ(q.limit_violations, 0) << name << " " << q.worst_limit_dof;
     EXPECT_GE(q.min_body_distance_m, 0.0) << name;
-
-    // Deterministic: the same replans again (checked on the shortest of the three).
-    if (kind == planner::LayoutKind::kQuincunx) {
-      EXPECT_EQ(rehearsed(kind, seed).rehearsal.plan.configurations, plan) << name;
-      expect_search_rebuilds(r);
-    }
   }
+}
+
+// Grid seed 3, a shot file's costs: the planner's own plan performs cleanly, with the hands off
+// the waist in 6 % of its samples (two steps at the far end of the tail dancer's reach); the
+// grip rounds go round them to a clean plan with the hands on the waist throughout (measured:
+// 4 rounds, 0 samples off). Deterministic, and the kept plan's searches rebuild it.
+TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
+  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 3);
+  ASSERT_EQ(r.own.status, planner::PlanStatus::kFound);
+  EXPECT_EQ(r.rehearsal.rounds, 0);
+  EXPECT_EQ(r.rehearsal.first_faulty_samples, 0);
+  EXPECT_EQ(r.rehearsal.faulty_samples, 0);
+  EXPECT_GE(r.rehearsal.grip_rounds, 1);
+  const QualityReport own = measure_quality(Performance(r.layout.piles, r.own.configurations));
+  // The rehearsal's samples are the quality report's (96 Hz), up to rounding at a sample time.
+  EXPECT_NEAR(r.rehearsal.first_off_waist_samples, samples_off_the_waist(own), 1);
+  EXPECT_GT(own.grip_off_fraction, 0.03);
+
+  const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
+  EXPECT_NE(plan, r.own.configurations);
+  EXPECT_EQ(plan.front(), r.layout.start);
+  EXPECT_EQ(plan.back(), r.layout.goal);
+  const QualityReport kept = measure_quality(Performance(r.layout.piles, plan));
+  EXPECT_NEAR(r.rehearsal.off_waist_samples, samples_off_the_waist(kept), 1);
+  EXPECT_LT(kept.grip_off_fraction, 0.005);
+  EXPECT_TRUE(rehearsal_faults(r.layout.piles, plan, {}, 96.0).empty());
+  EXPECT_EQ(kept.limit_violations, 0) << kept.worst_limit_dof;
+  EXPECT_EQ(kept.ik_failures, 0);
+  EXPECT_GE(kept.min_body_distance_m, 0.0);
+
+  EXPECT_EQ(rehearsed_for_shot(planner::LayoutKind::kGrid, 3).rehearsal.plan.configurations, plan);
+  expect_search_rebuilds(r);
+}
+
+// No grip rounds asked for: the clean plan is kept, hands off the waist or not.
+TEST(Rehearsal, NoGripRoundsKeepTheCleanPlan) {
+  const planner::Layout layout = planner::generate_layout({planner::LayoutKind::kGrid, 0, 3, 0});
+  planner::Planner planner(layout.piles, shot::shot_limits(), shot::shot_costs());
+  RehearsalOptions options;
+  options.grip_rounds = 0;
+  const Rehearsal r = rehearse(planner, layout.start, layout.goal, {}, {}, options);
+  EXPECT_EQ(r.grip_rounds, 0);
+  EXPECT_GT(r.off_waist_samples, 0);
+  EXPECT_EQ(r.off_waist_samples, r.first_off_waist_samples);
+  EXPECT_EQ(r.plan.configurations, planner.plan(layout.start, layout.goal).configurations);
 }
 
 }  // namespace
