@@ -137,7 +137,7 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
     const DancerPoses p = perf.pose_at(t);
     r.ik_failures += p.unreached;
     r.max_grip_gap_mm = std::max(r.max_grip_gap_mm, 1e3 * p.grip_gap);
-    if (1e3 * p.grip_gap > QualityReport::kGripOffMm) ++grip_off;
+    if (QualityReport::hands_off_waist(p)) ++grip_off;
 
     // Feet: slide, plates, penetration, clearance
     for (int leg = 0; leg < 4; ++leg) {

@@ -44,6 +44,8 @@ struct QualityReport {
   // Share of the samples where they stop more than kGripOffMm short (the hands visibly off).
   double grip_off_fraction = 0.0;
   static constexpr double kGripOffMm = 50.0;
+  // The one test for "the hands are off the waist" (the report and the rehearsal share it).
+  static bool hands_off_waist(const DancerPoses& p) { return 1e3 * p.grip_gap > kGripOffMm; }
 
   // Smoothness
   double max_joint_jerk = 0.0;  // m/s^3, world joint positions (third differences)

@@ -37,7 +37,7 @@ Performed perform(const Performance& performance, double rate) {
     const DancerPoses p = performance.pose_at(t);
     while (step + 1 < performance.steps() && performance.step_begin(step + 1) <= t)
       ++step;
-    if (1e3 * p.grip_gap > QualityReport::kGripOffMm) count(out.off_waist, step);
+    if (QualityReport::hands_off_waist(p)) count(out.off_waist, step);
     bool faulty = p.unreached > 0 || !check_limits(p.pose[kHeadDancer]).empty() ||
                   !check_limits(p.pose[kTailDancer]).empty() ||
                   foot_penetration(performance, p) > kPenetrationFault;
@@ -84,6 +84,14 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
   Performed kept = now;
 
   planner::Plan latest = r.plan;
+  // The latest plan, performed as `now` by `replanned`, becomes the one to animate.
+  auto keep_latest = [&](const Performance& replanned) {
+    r.faulty_samples = total(now.faults);
+    r.off_waist_samples = total(now.off_waist);
+    kept = now;
+    r.plan = latest;
+    r.search = replanned.search();
+  };
   while (!now.faults.empty() && r.rounds < options.max_rounds) {
     std::vector<Step> fresh;
     for (const StepFaults& f : now.faults) {
@@ -110,13 +118,7 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
     latest = std::move(plan);
     const Performance replanned(piles, latest.configurations, rhythm);
     now = perform(replanned, options.rate);
-    if (const int n = total(now.faults); n < r.faulty_samples) {
-      r.faulty_samples = n;
-      r.off_waist_samples = total(now.off_waist);
-      kept = now;
-      r.plan = latest;
-      r.search = replanned.search();
-    }
+    if (total(now.faults) < r.faulty_samples) keep_latest(replanned);
   }
 
   // Grip rounds, from the clean plan: the steps where the hands come off the waist (or, when a
@@ -139,11 +141,7 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
     latest = std::move(plan);
     const Performance replanned(piles, latest.configurations, rhythm);
     now = perform(replanned, options.rate);
-    if (const int n = total(now.off_waist); now.faults.empty() && n < r.off_waist_samples) {
-      r.off_waist_samples = n;
-      r.plan = latest;
-      r.search = replanned.search();
-    }
+    if (now.faults.empty() && total(now.off_waist) < r.off_waist_samples) keep_latest(replanned);
   }
   return r;
 }

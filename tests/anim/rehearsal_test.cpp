@@ -22,27 +22,32 @@ struct Rehearsed {
   Rehearsal rehearsal;
 };
 
-// With the paper's cost (no connection term), whose plans for these seeds are known faulty;
-// without grip rounds, which would replace most of its plans (they use the whole L5 range).
-Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed) {
+Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed, const planner::Limits& limits,
+                    const planner::CostWeights& costs, const RehearsalOptions& options) {
   Rehearsed r;
   r.layout = planner::generate_layout({kind, 0, seed, 0});
-  planner::Planner planner(r.layout.piles, planner::Limits{}, testing::paper_costs());
+  planner::Planner planner(r.layout.piles, limits, costs);
   r.own = planner.plan(r.layout.start, r.layout.goal);
-  RehearsalOptions options;
-  options.grip_rounds = 0;
   r.rehearsal = rehearse(planner, r.layout.start, r.layout.goal, {}, {}, options);
   return r;
 }
 
+RehearsalOptions without_grip_rounds() {
+  RehearsalOptions options;
+  options.grip_rounds = 0;
+  return options;
+}
+
+// With the paper's cost (no connection term), whose plans for these seeds are known faulty;
+// without grip rounds, which would replace most of its plans (they use the whole L5 range).
+Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed) {
+  return rehearsed(kind, seed, planner::Limits{}, testing::paper_costs(), without_grip_rounds());
+}
+
 // A shot file's limits and costs, with the grip rounds (what users get).
-Rehearsed rehearsed_for_shot(planner::LayoutKind kind, std::uint64_t seed) {
-  Rehearsed r;
-  r.layout = planner::generate_layout({kind, 0, seed, 0});
-  planner::Planner planner(r.layout.piles, shot::shot_limits(), shot::shot_costs());
-  r.own = planner.plan(r.layout.start, r.layout.goal);
-  r.rehearsal = rehearse(planner, r.layout.start, r.layout.goal, {}, {});
-  return r;
+Rehearsed rehearsed_for_shot(planner::LayoutKind kind, std::uint64_t seed,
+                             const RehearsalOptions& options = {}) {
+  return rehearsed(kind, seed, shot::shot_limits(), shot::shot_costs(), options);
 }
 
 int samples_off_the_waist(const QualityReport& q) {
@@ -138,15 +143,11 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
 
 // No grip rounds asked for: the clean plan is kept, hands off the waist or not.
 TEST(Rehearsal, NoGripRoundsKeepTheCleanPlan) {
-  const planner::Layout layout = planner::generate_layout({planner::LayoutKind::kGrid, 0, 3, 0});
-  planner::Planner planner(layout.piles, shot::shot_limits(), shot::shot_costs());
-  RehearsalOptions options;
-  options.grip_rounds = 0;
-  const Rehearsal r = rehearse(planner, layout.start, layout.goal, {}, {}, options);
-  EXPECT_EQ(r.grip_rounds, 0);
-  EXPECT_GT(r.off_waist_samples, 0);
-  EXPECT_EQ(r.off_waist_samples, r.first_off_waist_samples);
-  EXPECT_EQ(r.plan.configurations, planner.plan(layout.start, layout.goal).configurations);
+  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 3, without_grip_rounds());
+  EXPECT_EQ(r.rehearsal.grip_rounds, 0);
+  EXPECT_GT(r.rehearsal.off_waist_samples, 0);
+  EXPECT_EQ(r.rehearsal.off_waist_samples, r.rehearsal.first_off_waist_samples);
+  EXPECT_EQ(r.rehearsal.plan.configurations, r.own.configurations);
 }
 
 }  // namespace
