@@ -23,6 +23,7 @@
 #include "anim/skinning.h"
 #include "cli/commands.h"
 #include "cli/contact_sheet.h"
+#include "cli/rehearsal_summary.h"
 #include "pipeline/production.h"
 #include "planner/search.h"
 #include "shot/shot.h"
@@ -258,11 +259,7 @@ int run_animate(const AnimateArgs& args) {
                              performance->frame_count(fps), fps);
     if (!args.glb.empty()) std::cout << ", glTF " << args.glb;
     if (!args.contact_sheet.empty()) std::cout << ", contact sheet " << args.contact_sheet;
-    if (rehearsal.rounds > 0)
-      std::cout << fmt::format("; rehearsed: {} replan{} round {} step{}, {} faulty samples left",
-                               rehearsal.rounds, rehearsal.rounds == 1 ? "" : "s",
-                               rehearsal.avoided.size(), rehearsal.avoided.size() == 1 ? "" : "s",
-                               rehearsal.faulty_samples);
+    std::cout << rehearsal_summary(rehearsal);
     std::cout << "\n";
   }
   return kExitOk;

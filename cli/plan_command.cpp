@@ -17,6 +17,7 @@
 #include "anim/rehearsal.h"
 #include "cli/commands.h"
 #include "cli/number_arg.h"
+#include "cli/rehearsal_summary.h"
 #include "core/atomic_file.h"
 #include "planner/plan_svg.h"
 #include "planner/search.h"
@@ -206,18 +207,7 @@ int run_plan(const PlanArgs& args) {
     if (std::isfinite(plan.bound)) std::cout << fmt::format(", within {:g}x optimal", plan.bound);
     std::cout << fmt::format("), expanded {}, generated {}, {:.3f} ms", plan.expanded,
                              plan.generated, 1e3 * plan.seconds);
-    if (rehearsal && rehearsal->rounds == 0 && rehearsal->faulty_samples == 0)
-      std::cout << "; rehearsed: performs cleanly";
-    else if (rehearsal)
-      std::cout << fmt::format(
-          "; rehearsed: {} replan{} round {} step{}, {} faulty samples left (of {})",
-          rehearsal->rounds, rehearsal->rounds == 1 ? "" : "s", rehearsal->avoided.size(),
-          rehearsal->avoided.size() == 1 ? "" : "s", rehearsal->faulty_samples,
-          rehearsal->first_faulty_samples);
-    if (rehearsal && rehearsal->grip_rounds > 0)
-      std::cout << fmt::format(", {} grip replan{}: hands off the waist in {} samples (of {})",
-                               rehearsal->grip_rounds, rehearsal->grip_rounds == 1 ? "" : "s",
-                               rehearsal->off_waist_samples, rehearsal->first_off_waist_samples);
+    if (rehearsal) std::cout << rehearsal_summary(*rehearsal);
     std::cout << "\n";
   } else {
     std::cout << fmt::format("{}: {} ({}), expanded {}, generated {}, {:.3f} ms\n", shot.file,

@@ -337,9 +337,12 @@ TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
   ASSERT_EQ(r.code, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 1 step, 0 faulty samples left"))
       << describe(r);
+  // animate rehearses as plan does and gives the same account of it, grip rounds included.
+  const std::string summary = r.out.substr(r.out.find("; rehearsed:"));
+  EXPECT_TRUE(contains(summary, "grip replan")) << describe(r);
   r = run(dir.path(), {"animate", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan")) << describe(r);
+  EXPECT_TRUE(contains(r.out, summary)) << describe(r);
 }
 
 TEST(CliPiles, DefaultLayoutIsCompetition) {
