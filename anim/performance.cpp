@@ -403,6 +403,7 @@ constexpr double kArmFlexMax = 150.0 * kDegree;
 // Golden section and bisection rounds: resolution ~1e-7 degrees, so that the bend is smooth in t
 // to well below what a velocity check at a 1e-5 s step sees (C1 motion).
 constexpr int kFitRounds = 40;
+constexpr int kFitSteps = 16;  // downhill steps over the bend's range
 //  0. Aim (first): the chest bends sideways so that the shoulders' midpoint S takes kAimShare of
 //     the grips' midpoint G's sideways offset beyond kAimFrom: with y the component across the
 //     heading, d = y_G - y_S, h = |chest -> S| and the aim y* = y_S + kAimShare (smax(d -
@@ -453,9 +454,24 @@ void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 
   const double e_lo = -bend, e_hi = kBendMax - bend;
   // Reached already kBendSoft before the key's bend: then e* <= -kBendSoft and e = 0 exactly.
   if (reach(-kBendSoft) <= want) return;
-  // Golden section for the closest approach.
+  // The minimum of the basin the key's bend lies in: downhill from e = 0 in steps of h, then a
+  // golden section over the last two steps. R can have a second basin (a deep bend, past the
+  // shoulder flexion penalty); a search over the whole range would jump between the two from
+  // one frame to the next (a pop of up to 40 degrees in the trunk).
+  const double h = (e_hi - e_lo) / kFitSteps;
+  double x = 0.0, fx = reach(0.0);
+  double a = std::max(e_lo, x - h), b = std::min(e_hi, x + h);
+  for (const double dir : {1.0, -1.0}) {
+    double next = std::clamp(x + dir * h, e_lo, e_hi), f_next = reach(next);
+    if (f_next >= fx) continue;
+    while (f_next < fx && next != x) {
+      x = next, fx = f_next;
+      next = std::clamp(x + dir * h, e_lo, e_hi), f_next = reach(next);
+    }
+    a = std::max(e_lo, x - h), b = std::min(e_hi, x + h);
+    break;
+  }
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = e_lo, b = e_hi;
   double x1 = b - g * (b - a), x2 = a + g * (b - a);
   double f1 = reach(x1), f2 = reach(x2);
   for (int i = 0; i < kFitRounds; ++i) {
@@ -467,7 +483,11 @@ void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 
   }
   double e = 0.5 * (a + b);
   if (reach(e) <= want) {
-    double lo = e_lo, hi = e;
+    // The least bend of this basin that reaches: up from the last step (left of e) where R is
+    // still over want, then bisection.
+    double lo = e, hi = e;
+    while (lo > e_lo && reach(lo) <= want)
+      hi = lo, lo = std::max(e_lo, lo - h);
     if (reach(lo) <= want) {
       e = lo;
     } else {
