@@ -28,7 +28,6 @@
 #include "farm/status.h"
 #include "farm/submit.h"
 #include "pipeline/frame_list.h"
-#include "pipeline/plan_cache.h"
 #include "pipeline/production.h"
 #include "shot/shot.h"
 
@@ -396,12 +395,16 @@ int run_resubmit(const SubmitArgs& a) {
     return done.assembled ? kExitOk : kExitFailure;
   }
 
-  // The plan is cached where the tasks look (again, should the cache have been cleared).
+  // The plan and the performance are cached where the tasks look (again, should the cache have
+  // been cleared), as on the first submission: no task repeats the performance's searches.
   try {
-    pipeline::cached_plan(shot->planner, shot->animation.rhythm,
-                          pipeline::cache_folder(state.pattern, state.shot));
-  } catch (const std::exception& e) {
-    return bad_input(shot->file + ": " + e.what());
+    const pipeline::Production warmed(*shot, pipeline::cache_folder(state.pattern, state.shot));
+  } catch (const shot::ShotError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const pipeline::ProductionError& e) {
+    std::cerr << "liondance farm: " << e.what() << "\n";
+    return e.exit_code;
   }
   sub.chunks = farm::chunk_lists(farm::split_chunks(redo, *chunk));
   std::cerr << fmt::format("liondance farm: resubmitting {} frames ({}) as submission {}\n",

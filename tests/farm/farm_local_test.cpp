@@ -144,6 +144,22 @@ TEST(FarmLocal, ADryRunWritesTheScriptsAndPrintsTheSbatchCommands) {
   EXPECT_FALSE(fs::exists(ws.frame(1)));
   const Result st = run(ws.work, {"farm", "status", dir.string()});
   EXPECT_TRUE(contains(st.out, "20 missing")) << describe(st);
+
+  // A resubmission caches the plan and the performance for its tasks again, as the first
+  // submission did, so that no task repeats the performance's searches.
+  const auto cached = [&](const std::string& prefix) {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(ws.work / "out" / ".liondance-cache"))
+      n += e.path().filename().string().rfind(prefix, 0) == 0;
+    return n;
+  };
+  EXPECT_EQ(cached("plan-"), 1);
+  EXPECT_EQ(cached("performance-"), 1);
+  fs::remove_all(ws.work / "out" / ".liondance-cache");
+  const Result again = run(ws.work, {"farm", "resubmit", ws.shot, "--dry-run"});
+  ASSERT_EQ(again.code, 0) << describe(again);
+  EXPECT_EQ(cached("plan-"), 1);
+  EXPECT_EQ(cached("performance-"), 1);
   EXPECT_TRUE(ws.unharmed());
 }
 
