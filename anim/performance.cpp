@@ -1070,7 +1070,7 @@ void Performance::build_keys() {
   };
 
   // Each key is chosen in order by a deterministic grid search over the free parameters of
-  // the trunk, scoring the poses the key makes at its own time and at seven moments of the step
+  // the trunk, scoring the poses the key makes at its own time and at eight moments of the step
   // that leads into it (in the second pass, of the step that leaves it too), so that the
   // in-betweens are checked: joint limits and reach are hard (1e6 each), then body contact, the
   // tail's grip, and a preference for the plain rule.
@@ -1078,7 +1078,7 @@ void Performance::build_keys() {
   bool both_sides = false;  // second pass: the step leaving the key is scored too
   auto moments = [&](std::size_t i) {
     std::vector<double> ts{step_begin(i)};
-    for (double u : {0.1, 0.25, 0.4, 0.55, 0.7, 0.85, 0.95}) {
+    for (double u : {0.1, 0.25, 0.4, 0.5, 0.55, 0.7, 0.85, 0.95}) {
       if (i > 0) ts.push_back(step_begin(i - 1) + u * T);
       if (both_sides && i + 1 < n) ts.push_back(step_begin(i) + u * T);
     }
@@ -1144,15 +1144,16 @@ void Performance::build_keys() {
     }
     // Tail dancer: how far it bends forward, how far its pelvis leans ahead of its feet, how much
     // lower it sits; hands within easy reach of the waist, every part clear of the head dancer.
-    // (Standing taller, dip -0.05, kept the hands on the waist a little more often, 6.1 % of the
-    // samples off instead of 7.5 %, but let the chests touch between the scored moments.)
+    // Standing taller (dip -0.05) lets it reach a partner standing higher; the bodies, closest
+    // mid-step (the stepping dancer's weight shift), are scored at u = 0.5 for it: without that
+    // moment the tail dancer's head touched the head dancer's chest there (14.5 mm deep).
     const double tk = skeletons_[kTailDancer].scale();
     for (std::size_t i = 0; i < n; ++i) {
       double best = kInf;
       KeyPosture chosen = keys_[i][kTailDancer];
       for (int b = 0; b <= 3; ++b)
         for (double shift : {0.0, -0.1, -0.2, 0.1, 0.2, 0.3})
-          for (double dip : {0.0, 0.05, 0.1}) {
+          for (double dip : {0.0, 0.05, 0.1, -0.05}) {
             const double bend = (20.0 + 20.0 * b) * kDegree;
             keys_[i][kTailDancer] = trunk(i, kTailDancer, bend, shift * tk, dip * tk);
             const double pref = bend - 40.0 * kDegree;

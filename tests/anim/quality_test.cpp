@@ -58,7 +58,7 @@ TEST(Quality, AllBarsOnGeneratedLayouts) {
     EXPECT_EQ(r.limit_violations, 0) << c.name << " worst " << r.worst_limit_dof;
     EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
     // No pop: the tail posture's fit once jumped 38.6 degrees between two minima of its reach
-    // from one sample to the next (852,417 m/s^3 on random seed 5; at most 81,971 elsewhere).
+    // from one sample to the next (852,417 m/s^3 on random seed 5; now at most 76,521).
     EXPECT_LE(r.max_joint_jerk, 150000.0) << c.name;
   }
 }

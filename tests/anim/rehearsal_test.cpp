@@ -38,8 +38,8 @@ RehearsalOptions without_grip_rounds() {
   return options;
 }
 
-// With the paper's cost (no connection term), whose plans for these seeds are known faulty;
-// without grip rounds, which would replace most of its plans (they use the whole L5 range).
+// With the paper's cost (no connection term); without grip rounds, which would replace most of
+// its plans (they use the whole L5 range).
 Rehearsed rehearsed(planner::LayoutKind kind, std::uint64_t seed) {
   return rehearsed(kind, seed, planner::Limits{}, testing::paper_costs(), without_grip_rounds());
 }
@@ -76,13 +76,14 @@ TEST(Rehearsal, ACleanPlanIsKept) {
   expect_search_rebuilds(r);
 }
 
-// Competition seed 8 (an ankle past its twist range at a lift-off): the planner's own plan has
-// faulty samples, the rehearsed one meets every bar. Of the paper's-cost plans of seeds 1-12 of
-// every kind it is the only one left with faults (quincunx seed 10 and random seed 8 perform
-// cleanly since the tail dancer's trunk may come level).
+// Competition seed 2 with a shot file's limits and costs (the dancers may stand 0.6 m apart),
+// without grip rounds: the planner's own plan has faulty samples, the rehearsed one meets every
+// bar. (Every paper's-cost plan of seeds 1-12 of every kind performs cleanly since the tail
+// dancer may stand taller; competition seed 8 was the last with faults, an ankle past its twist
+// range at a lift-off.)
 TEST(Rehearsal, FaultyStepsAreReplannedRound) {
-  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(8)}}) {
-    const Rehearsed r = rehearsed(kind, seed);
+  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(2)}}) {
+    const Rehearsed r = rehearsed_for_shot(kind, seed, without_grip_rounds());
     const std::string name = std::string(planner::layout_name(kind)) + " " + std::to_string(seed);
     ASSERT_EQ(r.own.status, planner::PlanStatus::kFound) << name;
     const std::vector<StepFaults> own_faults =
