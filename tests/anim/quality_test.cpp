@@ -92,11 +92,11 @@ TEST(Quality, GripReachesTheWaist) {
 }
 
 // What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
-// every bar, and the hands on the waist far more often than on the paper's plans (20 % of the
-// samples off the waist there; docs/anim.md, "Status"). Measured: 1.2 % over the 24 plans, at
-// most 8.4 % in one, at most 3.5 % per kind (2.9, 8.4 and 5.4 % without the rehearsal's grip
-// rounds; 4.2, 15.0 and 7.6 % before the generated start and goal stances were kept within
-// reach).
+// every bar, and the hands on the waist far more often than on the paper's plans (16 % of the
+// samples off the waist there; docs/anim.md, "Status"). Measured: 0.9 % over the 24 plans, at
+// most 6.2 % in one, at most 2.4 % per kind (1.2, 8.4 and 3.5 % before the tail dancer's taller
+// key candidate; 2.9, 8.4 and 5.4 % without the rehearsal's grip rounds; 4.2, 15.0 and 7.6 %
+// before the generated start and goal stances were kept within reach).
 class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
 
 TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
@@ -116,10 +116,10 @@ TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
     EXPECT_EQ(r.limit_violations, 0) << c.name << " worst " << r.worst_limit_dof;
     EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
     EXPECT_EQ(r.sole_outside_plate, 0) << c.name;
-    EXPECT_LE(r.grip_off_fraction, 0.10) << c.name;
+    EXPECT_LE(r.grip_off_fraction, 0.08) << c.name;
     off += r.grip_off_fraction / 6.0;
   }
-  EXPECT_LE(off, 0.05) << "mean share of samples with the hands off the waist";
+  EXPECT_LE(off, 0.03) << "mean share of samples with the hands off the waist";
 }
 
 INSTANTIATE_TEST_SUITE_P(
