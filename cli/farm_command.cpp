@@ -117,6 +117,22 @@ void print_status_line(const farm::FarmStatus& st) {
                            st.assembled ? "; assembled" : "");
 }
 
+// Plans and animates the shot, which caches the plan and the performance in `cache` for the
+// tasks; kExitOk, or the exit code of the error it printed.
+int produce(const shot::Shot& shot, const fs::path& cache,
+            std::unique_ptr<pipeline::Production>& production) {
+  try {
+    production = std::make_unique<pipeline::Production>(shot, cache);
+  } catch (const shot::ShotError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const pipeline::ProductionError& e) {
+    std::cerr << "liondance farm: " << e.what() << "\n";
+    return e.exit_code;
+  }
+  return kExitOk;
+}
+
 // Writes the scripts of `sub`, records it, and submits it (Slurm) or runs it (local).
 int launch(farm::FarmState& state, farm::Submission sub, const std::vector<std::string>& after_any,
            const SubmitArgs& args, int jobs, const shot::Shot& shot) {
@@ -228,16 +244,9 @@ int run_submit(const SubmitArgs& a) {
 
   // Plan once (cached where every task looks), and check the shot can be produced at all.
   std::unique_ptr<pipeline::Production> production;
-  try {
-    production =
-        std::make_unique<pipeline::Production>(*shot, pipeline::cache_folder(pattern, shot->file));
-  } catch (const shot::ShotError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const pipeline::ProductionError& e) {
-    std::cerr << "liondance farm: " << e.what() << "\n";
-    return e.exit_code;
-  }
+  if (const int code = produce(*shot, pipeline::cache_folder(pattern, shot->file), production);
+      code != kExitOk)
+    return code;
   std::vector<int> frames;
   const std::string frame_text = !a.frames.empty() ? a.frames : shot->output.frames;
   try {
@@ -397,15 +406,10 @@ int run_resubmit(const SubmitArgs& a) {
 
   // The plan and the performance are cached where the tasks look (again, should the cache have
   // been cleared), as on the first submission: no task repeats the performance's searches.
-  try {
-    const pipeline::Production warmed(*shot, pipeline::cache_folder(state.pattern, state.shot));
-  } catch (const shot::ShotError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const pipeline::ProductionError& e) {
-    std::cerr << "liondance farm: " << e.what() << "\n";
-    return e.exit_code;
-  }
+  std::unique_ptr<pipeline::Production> warmed;
+  if (const int code = produce(*shot, pipeline::cache_folder(state.pattern, state.shot), warmed);
+      code != kExitOk)
+    return code;
   sub.chunks = farm::chunk_lists(farm::split_chunks(redo, *chunk));
   std::cerr << fmt::format("liondance farm: resubmitting {} frames ({}) as submission {}\n",
                            redo.size(), pipeline::format_frame_list(redo), sub.number);
