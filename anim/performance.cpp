@@ -460,17 +460,17 @@ void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 
   // one frame to the next (a pop of up to 40 degrees in the trunk).
   const double h = (e_hi - e_lo) / kFitSteps;
   double x = 0.0, fx = reach(0.0);
-  double a = std::max(e_lo, x - h), b = std::min(e_hi, x + h);
   for (const double dir : {1.0, -1.0}) {
-    double next = std::clamp(x + dir * h, e_lo, e_hi), f_next = reach(next);
-    if (f_next >= fx) continue;
-    while (f_next < fx && next != x) {
-      x = next, fx = f_next;
-      next = std::clamp(x + dir * h, e_lo, e_hi), f_next = reach(next);
+    bool moved = false;
+    for (double next = std::clamp(x + dir * h, e_lo, e_hi); next != x;
+         next = std::clamp(x + dir * h, e_lo, e_hi)) {
+      const double f_next = reach(next);
+      if (f_next >= fx) break;
+      x = next, fx = f_next, moved = true;
     }
-    a = std::max(e_lo, x - h), b = std::min(e_hi, x + h);
-    break;
+    if (moved) break;
   }
+  double a = std::max(e_lo, x - h), b = std::min(e_hi, x + h);
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = b - g * (b - a), x2 = a + g * (b - a);
   double f1 = reach(x1), f2 = reach(x2);
@@ -482,13 +482,13 @@ void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 
     }
   }
   double e = 0.5 * (a + b);
-  if (reach(e) <= want) {
+  if (const double f_e = reach(e); f_e <= want) {
     // The least bend of this basin that reaches: up from the last step (left of e) where R is
     // still over want, then bisection.
-    double lo = e, hi = e;
-    while (lo > e_lo && reach(lo) <= want)
-      hi = lo, lo = std::max(e_lo, lo - h);
-    if (reach(lo) <= want) {
+    double lo = e, hi = e, f_lo = f_e;
+    while (lo > e_lo && f_lo <= want)
+      hi = lo, lo = std::max(e_lo, lo - h), f_lo = reach(lo);
+    if (f_lo <= want) {
       e = lo;
     } else {
       for (int i = 0; i < kFitRounds; ++i) {
