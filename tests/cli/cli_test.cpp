@@ -338,7 +338,9 @@ TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
   EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 1 step, 0 faulty samples left"))
       << describe(r);
   // animate rehearses as plan does and gives the same account of it, grip rounds included.
-  const std::string summary = r.out.substr(r.out.find("; rehearsed:"));
+  const std::size_t at = r.out.find("; rehearsed:");
+  ASSERT_NE(at, std::string::npos) << describe(r);
+  const std::string summary = r.out.substr(at);
   EXPECT_TRUE(contains(summary, "grip replan")) << describe(r);
   r = run(dir.path(), {"animate", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
