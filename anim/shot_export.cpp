@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "anim/gltf_builder.h"
 #include "anim/lion_rig.h"
@@ -168,6 +170,11 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
 
   // Characters: one skin each over the rig nodes their joints follow. S_j = W_j IBM_j with
   // IBM_j = Rot(R_j)^-1 T(-b_j) (character.h), constant, so the file skins exactly as we do.
+  // A node is a joint with one IBM across the whole file: a second IBM on a rig node, from the
+  // same skin or another, gets a helper child node (identity local transform). Importers that
+  // build one armature with one rest pose per node (Blender) then skin every mesh exactly; with
+  // a rig node bound twice, Blender put the tail dancer's mesh 11.7 mm off.
+  std::map<int, std::vector<std::pair<Mat4f, int>>> bound;  // rig node -> (IBM, joint node)
   for (const CastMember& member : cast.members()) {
     const Character& c = *member.character;
     const CharacterAsset& asset = c.asset();
@@ -175,11 +182,9 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
     LionRig identity;
     std::vector<Affine3f> s_rest;
     c.skin_matrices(identity, s_rest);
-    // Skin joints: unique (node, IBM) pairs; a second IBM on one rig node gets a helper child
-    // node (identity local transform) so no node is twice in the skin.
     std::vector<int> skin_joints;
     std::vector<Mat4f> ibms;  // liondance frame
-    std::map<int, std::vector<int>> slots_of_node;
+    std::map<int, int> slot_of_joint;
     std::vector<int> joint_slot(asset.joints.size());
     for (std::size_t j = 0; j < asset.joints.size(); ++j) {
       Mat4f ibm = identity4f();
@@ -187,22 +192,24 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
         for (int r = 0; r < 3; ++r)
           ibm[4 * col + r] = s_rest[j].m[3 * col + r];
       const int node = node_of(c.targets()[j]);
-      int slot = -1;
-      for (int k : slots_of_node[node])
-        if (ibms[k] == ibm) slot = k;
-      if (slot < 0) {
-        int joint = node;
-        if (!slots_of_node[node].empty()) {
+      int joint = -1;
+      for (const auto& [other, helper_or_node] : bound[node])
+        if (other == ibm) joint = helper_or_node;
+      if (joint < 0) {
+        joint = node;
+        if (!bound[node].empty()) {
           tinygltf::Node helper;
           helper.name = m.nodes[node].name + "." + member.prefix + "." + asset.joints[j].name;
           joint = add_node(helper, node);
         }
+        bound[node].emplace_back(ibm, joint);
+      }
+      auto [it, added] = slot_of_joint.emplace(joint, static_cast<int>(skin_joints.size()));
+      if (added) {
         skin_joints.push_back(joint);
         ibms.push_back(ibm);
-        slot = static_cast<int>(skin_joints.size()) - 1;
-        slots_of_node[node].push_back(slot);
       }
-      joint_slot[j] = slot;
+      joint_slot[j] = it->second;
     }
     for (Mat4f& ibm : ibms)
       ibm = detail::matrix_to_gltf(ibm);

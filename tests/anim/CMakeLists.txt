@@ -2,6 +2,7 @@ liondance_test(anim_test SOURCES asset_io_test.cpp skeleton_test.cpp ik_test.cpp
   # Assets, skinning and export.
   asset_generator_test.cpp character_test.cpp costume_stretch_test.cpp gltf_io_test.cpp
   shot_animation_test.cpp skinning_test.cpp default_shot_test.cpp rehearsal_test.cpp
+  shot_export_test.cpp
   LIBS liondance::anim liondance::shot TinyGLTF::TinyGLTF)
 
 # The exported shot must pass the Khronos glTF validator (scripts/install-deps installs it under
@@ -25,4 +26,21 @@ foreach(mode linear cubic)
              COMMAND ${CMAKE_COMMAND} -E false "node not found: run scripts/install-deps")
   endif()
   set_tests_properties(gltf_validator_${mode} PROPERTIES FIXTURES_REQUIRED exported_shot_${mode})
+endforeach()
+
+# Blender (Debian's 3.4) must import the exported shot as we wrote it: bones at the file's
+# joints and meshes where the file's skins put them (scripts/blender-import-check.py). As with
+# the validator, a missing Blender fails rather than skips: scripts/install-deps installs it.
+find_program(LIONDANCE_BLENDER blender)
+foreach(mode linear cubic)
+  set(_glb "${CMAKE_CURRENT_BINARY_DIR}/exported_shot_${mode}.glb")
+  if(LIONDANCE_BLENDER)
+    add_test(NAME blender_import_${mode}
+             COMMAND ${LIONDANCE_BLENDER} -b --factory-startup --python-exit-code 1
+                     --python ${PROJECT_SOURCE_DIR}/scripts/blender-import-check.py -- ${_glb})
+  else()
+    add_test(NAME blender_import_${mode}
+             COMMAND ${CMAKE_COMMAND} -E false "blender not found: run scripts/install-deps")
+  endif()
+  set_tests_properties(blender_import_${mode} PROPERTIES FIXTURES_REQUIRED exported_shot_${mode})
 endforeach()
