@@ -19,6 +19,7 @@
 #include "cli/number_arg.h"
 #include "cli/rehearsal_summary.h"
 #include "core/atomic_file.h"
+#include "planner/connection_bound.h"
 #include "planner/plan_svg.h"
 #include "planner/search.h"
 #include "shot/shot.h"
@@ -47,8 +48,26 @@ ordered_json configuration_json(const planner::Configuration& q) {
   return ordered_json::array({q[0], q[1], q[2], q[3]});
 }
 
+// How connected the plan keeps the lion against what the field allows (planner.md, Connection
+// bound): the plan's widest reach and the least widest reach of any legal path.
+struct Connection {
+  planner::WidestReach widest;
+  planner::ConnectionBound bound;
+};
+
+std::string connection_summary(const Connection& c) {
+  std::string out = fmt::format("; widest reach {:.2f} m (configuration {})", c.widest.reach,
+                                c.widest.index);
+  if (c.bound.status != planner::ConnectionBound::Status::kFound)
+    return out + ", the field's least not found within the search limit";
+  if (c.widest.reach <= c.bound.reach + 1e-9)
+    return out + fmt::format(", the least the field allows ({})",
+                             planner::to_string(c.bound.widest));
+  return out + fmt::format(", the field allows {:.2f} m", c.bound.reach);
+}
+
 ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
-                       const anim::Rehearsal* rehearsal) {
+                       const anim::Rehearsal* rehearsal, const Connection* connection) {
   ordered_json j;
   j["status"] = planner::status_name(plan.status);
   j["algorithm"] = planner::algorithm_name(plan.algorithm);
@@ -64,6 +83,15 @@ ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
     j["cost"] = plan.cost;
     // JSON has no infinity; an unbounded (greedy) result says null.
     j["bound"] = std::isfinite(plan.bound) ? ordered_json(plan.bound) : ordered_json(nullptr);
+    if (connection) {
+      ordered_json c = {{"widest_reach", connection->widest.reach},
+                        {"widest_at", connection->widest.index}};
+      const bool bounded = connection->bound.status == planner::ConnectionBound::Status::kFound;
+      c["least_widest_reach"] = bounded ? ordered_json(connection->bound.reach) : nullptr;
+      c["least_widest_configuration"] =
+          bounded ? configuration_json(connection->bound.widest) : nullptr;
+      j["connection"] = std::move(c);
+    }
   } else {
     j["reason"] = plan.reason;
     if (plan.closest) j["closest"] = configuration_json(*plan.closest);
@@ -171,6 +199,7 @@ int run_plan(const PlanArgs& args) {
   }
   planner::Plan plan;
   std::optional<anim::Rehearsal> rehearsal;
+  std::optional<Connection> connection;
   try {
     planner::Planner planner(input.piles, input.limits, input.costs);
     if (args.no_rehearsal) {
@@ -179,13 +208,19 @@ int run_plan(const PlanArgs& args) {
       rehearsal = anim::rehearse(planner, input.start, input.goal, options, shot.animation.rhythm);
       plan = rehearsal->plan;
     }
+    if (plan.status == planner::PlanStatus::kFound)
+      connection = Connection{
+          planner::widest_reach(input.piles, plan.configurations),
+          planner::connection_bound(planner.field(), input.start, input.goal,
+                                    options.max_expansions)};
   } catch (const std::invalid_argument& e) {
     // The planner rejects inputs the shot reader cannot judge alone (e.g. field size).
     return bad_input(shot.file + ": " + e.what());
   }
 
   const std::string text =
-      format_json(plan_json(plan, shot.file, rehearsal ? &*rehearsal : nullptr));
+      format_json(plan_json(plan, shot.file, rehearsal ? &*rehearsal : nullptr,
+                            connection ? &*connection : nullptr));
   if (!args.output.empty()) write_file_atomically(args.output, text);
   if (!args.svg.empty()) {
     std::vector<planner::Configuration> drawn;
@@ -207,6 +242,7 @@ int run_plan(const PlanArgs& args) {
     if (std::isfinite(plan.bound)) std::cout << fmt::format(", within {:g}x optimal", plan.bound);
     std::cout << fmt::format("), expanded {}, generated {}, {:.3f} ms", plan.expanded,
                              plan.generated, 1e3 * plan.seconds);
+    if (connection) std::cout << connection_summary(*connection);
     if (rehearsal) std::cout << rehearsal_summary(*rehearsal);
     std::cout << "\n";
   } else {

@@ -1,5 +1,6 @@
 add_library(liondance_planner
   configuration.cpp
+  connection_bound.cpp
   field.cpp
   layout.cpp
   legality.cpp

@@ -228,11 +228,14 @@ double posture_cost(const Piles& piles, const Limits& limits, const Configuratio
   return cost;
 }
 
-double connection_cost(const Piles& piles, const Configuration& q) {
+double connection_reach(const Piles& piles, const Configuration& q) {
   const Stance s(piles, q);
   const double dz = 0.5 * (s.z[kHeadLeft] + s.z[kHeadRight] - s.z[kTailLeft] - s.z[kTailRight]);
-  const double reach = s.separation + std::max(0.0, -dz) + 0.2 * std::max(0.0, dz);
-  const double over = std::max(0.0, reach - 0.9) / 0.3;
+  return s.separation + std::max(0.0, -dz) + 0.2 * std::max(0.0, dz);
+}
+
+double connection_cost(const Piles& piles, const Configuration& q) {
+  const double over = std::max(0.0, connection_reach(piles, q) - 0.9) / 0.3;
   return over * over;
 }
 

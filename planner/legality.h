@@ -45,9 +45,13 @@ bool is_legal(const Piles& piles, const Limits& limits, const Configuration& q);
 // dancers' separation away from its comfortable middle. Zero for an easy stance.
 double posture_cost(const Piles& piles, const Limits& limits, const Configuration& q);
 
+// How far the tail dancer must reach for the head dancer's waist in q, in metres of the feet
+// midpoints' horizontal separation: r = separation + max(0, -dz) + 0.2 max(0, dz), dz the head
+// dancer's plates above the tail dancer's (a lower head dancer costs as much reach as distance).
+double connection_reach(const Piles& piles, const Configuration& q);
+
 // Soft cost of how far q's dancers are from a connected lion: the tail dancer's hands reach the
-// head dancer's waist while the reach r = separation + max(0, -dz) + 0.2 max(0, dz) (dz the
-// head dancer's plates above the tail dancer's) stays under about 0.9 m; the cost is
+// head dancer's waist while connection_reach stays under about 0.9 m; the cost is
 // ((r - 0.9) / 0.3)^2 beyond that, 0 below.
 double connection_cost(const Piles& piles, const Configuration& q);
 

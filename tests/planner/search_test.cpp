@@ -12,7 +12,9 @@
 #include <map>
 #include <queue>
 #include <random>
+#include <set>
 
+#include "planner/connection_bound.h"
 #include "planner/legality.h"
 
 namespace lp = liondance::planner;
@@ -74,12 +76,15 @@ double posture(const std::vector<P>& p, const lp::Limits& l, const std::array<in
 
 // docs/planner.md: reach = |H - T| + max(0, -dz) + 0.2 max(0, dz), cost ((reach - 0.9) / 0.3)^2
 // beyond 0.9 m.
-double connection(const std::vector<P>& p, const std::array<int, 4>& q) {
+double reach(const std::vector<P>& p, const std::array<int, 4>& q) {
   double hx = (p[q[0]].x + p[q[1]].x) / 2, hy = (p[q[0]].y + p[q[1]].y) / 2;
   double tx = (p[q[2]].x + p[q[3]].x) / 2, ty = (p[q[2]].y + p[q[3]].y) / 2;
   double dz = (p[q[0]].z + p[q[1]].z - p[q[2]].z - p[q[3]].z) / 2;
-  double reach = std::hypot(hx - tx, hy - ty) + (dz < 0 ? -dz : 0.2 * dz);
-  return reach > 0.9 ? std::pow((reach - 0.9) / 0.3, 2) : 0.0;
+  return std::hypot(hx - tx, hy - ty) + (dz < 0 ? -dz : 0.2 * dz);
+}
+double connection(const std::vector<P>& p, const std::array<int, 4>& q) {
+  const double r = reach(p, q);
+  return r > 0.9 ? std::pow((r - 0.9) / 0.3, 2) : 0.0;
 }
 
 double step_cost(const std::vector<P>& p, const lp::Limits& l, const lp::CostWeights& w, int from,
@@ -179,6 +184,49 @@ Instance random_instance(std::mt19937_64& rng, int n, const lp::Limits& l) {
         for (int d = 0; d < n; ++d)
           if (legal(in.p, l, {a, b, c, d})) in.legal_configurations.push_back({a, b, c, d});
   return in;
+}
+
+// The least widest reach of any path, by brute force: the smallest reach threshold (among the
+// legal configurations' reaches) under which a breadth-first search through configurations
+// within it still gets from start to goal. Infinity when there is no path at all.
+double brute_force_bound(const Instance& in, const lp::Limits& l, std::array<int, 4> start,
+                         std::array<int, 4> goal) {
+  const int n = int(in.p.size());
+  auto connected = [&](double threshold) {
+    std::set<std::array<int, 4>> seen{start};
+    std::vector<std::array<int, 4>> frontier{start};
+    if (reach(in.p, start) > threshold) return false;
+    while (!frontier.empty()) {
+      std::vector<std::array<int, 4>> next_frontier;
+      for (const auto& q : frontier) {
+        if (q == goal) return true;
+        for (int leg = 0; leg < 4; ++leg)
+          for (int to = 0; to < n; ++to) {
+            if (to == q[leg] || !step_ok(in.p, l, q[leg], to)) continue;
+            auto next = q;
+            next[leg] = to;
+            if (!legal(in.p, l, next) || reach(in.p, next) > threshold) continue;
+            if (seen.insert(next).second) next_frontier.push_back(next);
+          }
+      }
+      frontier = std::move(next_frontier);
+    }
+    return false;
+  };
+  std::vector<double> thresholds;
+  for (const auto& q : in.legal_configurations)
+    thresholds.push_back(reach(in.p, q));
+  std::sort(thresholds.begin(), thresholds.end());
+  if (!connected(thresholds.back())) return INFINITY;
+  std::size_t lo = 0, hi = thresholds.size() - 1;  // connected(thresholds[hi]) holds
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (connected(thresholds[mid]))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return thresholds[hi];
 }
 
 lp::Configuration to_config(const std::array<int, 4>& a) {
@@ -437,4 +485,75 @@ TEST(Search, AvoidedStepsAreNeverTaken) {
     }
   EXPECT_EQ(planner.plan(start, goal, {lp::Algorithm::kAStar}, all).status,
             lp::PlanStatus::kNoPath);
+}
+
+// The connection bound (planner/connection_bound.h) against brute force: the least widest reach
+// of any legal path, a path that attains it, and no plan of the search ever narrower.
+TEST(ConnectionBound, MatchesBruteForceOnRandomFields) {
+  const lp::Limits limits;
+  std::mt19937_64 rng(20261220);
+  int found = 0, no_path = 0, instances = 0, above = 0;
+  while (instances < 400) {
+    Instance in = random_instance(rng, 9 + int(rng() % 4), limits);
+    if (in.legal_configurations.size() < 2) continue;
+    ++instances;
+    auto pick = [&] { return in.legal_configurations[rng() % in.legal_configurations.size()]; };
+    auto s = pick(), g = pick();
+    const double expected = brute_force_bound(in, limits, s, g);
+    const lp::Field field(in.piles, limits);
+    const lp::Configuration start = to_config(s), goal = to_config(g);
+    SCOPED_TRACE("instance " + std::to_string(instances) + " start " + lp::to_string(start) +
+                 " goal " + lp::to_string(goal));
+    const lp::ConnectionBound bound = lp::connection_bound(field, start, goal);
+    if (std::isinf(expected)) {
+      ++no_path;
+      EXPECT_EQ(bound.status, lp::ConnectionBound::Status::kNoPath);
+      EXPECT_TRUE(bound.path.empty());
+      continue;
+    }
+    ++found;
+    ASSERT_EQ(bound.status, lp::ConnectionBound::Status::kFound);
+    EXPECT_NEAR(bound.reach, expected, 1e-12);
+    // The path is a legal sequence of single steps whose widest stance is the bound.
+    lp::Plan as_plan;
+    as_plan.configurations = bound.path;
+    check_plan(in.p, limits, {}, as_plan, start, goal);
+    double widest = 0.0;
+    for (const lp::Configuration& q : bound.path)
+      widest = std::max(widest, reach(in.p, {int(q[0]), int(q[1]), int(q[2]), int(q[3])}));
+    EXPECT_NEAR(widest, bound.reach, 1e-12);
+    EXPECT_NEAR(lp::connection_reach(in.piles, bound.widest), bound.reach, 1e-12);
+    EXPECT_NEAR(lp::widest_reach(in.piles, bound.path).reach, bound.reach, 1e-12);
+    // The cheapest plan (connection term on) is never narrower; often it is wider.
+    lp::CostWeights weights;
+    weights.connection = lp::CostWeights::kShotConnection;
+    const lp::Plan plan = lp::Planner(in.piles, limits, weights).plan(start, goal);
+    ASSERT_EQ(plan.status, lp::PlanStatus::kFound);
+    const double plan_widest = lp::widest_reach(in.piles, plan.configurations).reach;
+    EXPECT_GE(plan_widest, bound.reach - 1e-12);
+    if (plan_widest > bound.reach + 1e-9) ++above;
+  }
+  std::printf("connection bound: %d instances with a path (%d plans wider than the bound), %d "
+              "without\n",
+              found, above, no_path);
+  EXPECT_GE(found, 100);
+  EXPECT_GE(no_path, 100);
+  EXPECT_GE(above, 5) << "the sample must hold plans the bound tells apart";
+}
+
+TEST(ConnectionBound, IllegalEndsHaveNoPathAndTheLimitGivesUp) {
+  lp::Piles piles = lane(10);
+  const lp::Field field(piles, {});
+  const lp::Configuration start{{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}};
+  const lp::Configuration goal{{at(9, 0), at(9, 2), at(7, 0), at(7, 2)}};
+  const lp::ConnectionBound bound = lp::connection_bound(field, start, goal);
+  ASSERT_EQ(bound.status, lp::ConnectionBound::Status::kFound);
+  EXPECT_GT(bound.expanded, 1u);
+  EXPECT_EQ(lp::connection_bound(field, start, goal, 1).status,
+            lp::ConnectionBound::Status::kGaveUp);
+  const lp::Configuration crossed{{at(2, 2), at(2, 0), at(0, 0), at(0, 2)}};
+  EXPECT_EQ(lp::connection_bound(field, crossed, goal).status,
+            lp::ConnectionBound::Status::kNoPath);
+  EXPECT_EQ(lp::connection_bound(field, start, crossed).status,
+            lp::ConnectionBound::Status::kNoPath);
 }

@@ -1,0 +1,84 @@
+#include "planner/connection_bound.h"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+
+#include "planner/legality.h"
+
+namespace liondance::planner {
+
+// Dijkstra with max in place of +: a configuration's label is the least widest reach of any
+// path to it found so far. Labels only grow along a path, so the first time the goal leaves
+// the queue its label is optimal. Ties leave in key order, so the path is deterministic.
+ConnectionBound connection_bound(const Field& field, const Configuration& start,
+                                 const Configuration& goal, std::size_t max_expansions) {
+  const Piles& piles = field.piles();
+  const Limits& limits = field.limits();
+  ConnectionBound out;
+  if (!is_legal(piles, limits, start) || !is_legal(piles, limits, goal)) return out;
+
+  struct Label {
+    double reach;
+    std::uint64_t parent;
+    bool closed;
+  };
+  std::unordered_map<std::uint64_t, Label> labels;
+  using Entry = std::tuple<double, std::uint64_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::uint64_t start_key = start.key(), goal_key = goal.key();
+  labels[start_key] = {connection_reach(piles, start), start_key, false};
+  open.emplace(labels[start_key].reach, start_key);
+
+  while (!open.empty()) {
+    const auto [reach, key] = open.top();
+    open.pop();
+    Label& label = labels[key];
+    if (label.closed || reach > label.reach) continue;
+    label.closed = true;
+    if (key == goal_key) {
+      out.status = ConnectionBound::Status::kFound;
+      out.reach = reach;
+      for (std::uint64_t k = key;; k = labels[k].parent) {
+        out.path.push_back(Configuration::from_key(k));
+        if (k == start_key) break;
+      }
+      std::reverse(out.path.begin(), out.path.end());
+      out.widest = out.path[widest_reach(piles, out.path).index];
+      return out;
+    }
+    if (++out.expanded > max_expansions) {
+      out.status = ConnectionBound::Status::kGaveUp;
+      return out;
+    }
+    const Configuration q = Configuration::from_key(key);
+    for (int leg = 0; leg < kLegCount; ++leg)
+      for (PileIndex to : field.steps_from(q[leg])) {
+        Configuration next = q;
+        next[leg] = to;
+        if (!is_legal(piles, limits, next)) continue;
+        const double r = std::max(reach, connection_reach(piles, next));
+        const std::uint64_t next_key = next.key();
+        auto [it, inserted] = labels.try_emplace(next_key, Label{r, key, false});
+        if (!inserted) {
+          if (it->second.closed || r >= it->second.reach) continue;
+          it->second = {r, key, false};
+        }
+        open.emplace(r, next_key);
+      }
+  }
+  return out;
+}
+
+WidestReach widest_reach(const Piles& piles, const std::vector<Configuration>& configurations) {
+  WidestReach w;
+  for (std::size_t i = 0; i < configurations.size(); ++i) {
+    const double r = connection_reach(piles, configurations[i]);
+    if (i == 0 || r > w.reach) w = {r, i};
+  }
+  return w;
+}
+
+}  // namespace liondance::planner
