@@ -235,6 +235,13 @@ TEST(CliPlan, EveryAlgorithm) {
     json plan = json::parse(r.out);
     expect_valid_plan(plan);
     EXPECT_EQ(plan.at("algorithm"), algorithm);
+    // Every plan is at least as wide as the narrowest the field allows, whatever the search.
+    const json& c = plan.at("connection");
+    EXPECT_LT(c.at("widest_at").get<std::size_t>(), plan.at("configurations").size());
+    EXPECT_GE(c.at("widest_reach").get<double>(), c.at("least_widest_reach").get<double>() - 1e-12)
+        << c.dump();
+    EXPECT_GT(c.at("least_widest_reach").get<double>(), 0.0);
+    EXPECT_EQ(c.at("least_widest_configuration").size(), 4u);
     if (std::string(algorithm) == "bfp") {
       EXPECT_TRUE(plan.at("bound").is_null());
     }
@@ -254,6 +261,7 @@ TEST(CliPlan, HumanSummaryWithoutJson) {
   ASSERT_EQ(r.code, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "found")) << describe(r);
   EXPECT_TRUE(contains(r.out, "steps")) << describe(r);
+  EXPECT_TRUE(contains(r.out, "; widest reach ")) << describe(r);
   EXPECT_FALSE(contains(r.out, "\"configurations\"")) << describe(r);
   expect_valid_plan(json::parse(read_file(dir / "plan.json")));
 }
