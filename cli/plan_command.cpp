@@ -56,13 +56,13 @@ struct Connection {
 };
 
 std::string connection_summary(const Connection& c) {
-  std::string out = fmt::format("; widest reach {:.2f} m (configuration {})", c.widest.reach,
-                                c.widest.index);
+  std::string out =
+      fmt::format("; widest reach {:.2f} m (configuration {})", c.widest.reach, c.widest.index);
   if (c.bound.status != planner::ConnectionBound::Status::kFound)
     return out + ", the field's least not found within the search limit";
   if (c.widest.reach <= c.bound.reach + 1e-9)
-    return out + fmt::format(", the least the field allows ({})",
-                             planner::to_string(c.bound.widest));
+    return out +
+           fmt::format(", the least the field allows ({})", planner::to_string(c.bound.widest));
   return out + fmt::format(", the field allows {:.2f} m", c.bound.reach);
 }
 
@@ -209,18 +209,16 @@ int run_plan(const PlanArgs& args) {
       plan = rehearsal->plan;
     }
     if (plan.status == planner::PlanStatus::kFound)
-      connection = Connection{
-          planner::widest_reach(input.piles, plan.configurations),
-          planner::connection_bound(planner.field(), input.start, input.goal,
-                                    options.max_expansions)};
+      connection = Connection{planner::widest_reach(input.piles, plan.configurations),
+                              planner::connection_bound(planner.field(), input.start, input.goal,
+                                                        options.max_expansions)};
   } catch (const std::invalid_argument& e) {
     // The planner rejects inputs the shot reader cannot judge alone (e.g. field size).
     return bad_input(shot.file + ": " + e.what());
   }
 
-  const std::string text =
-      format_json(plan_json(plan, shot.file, rehearsal ? &*rehearsal : nullptr,
-                            connection ? &*connection : nullptr));
+  const std::string text = format_json(plan_json(plan, shot.file, rehearsal ? &*rehearsal : nullptr,
+                                                 connection ? &*connection : nullptr));
   if (!args.output.empty()) write_file_atomically(args.output, text);
   if (!args.svg.empty()) {
     std::vector<planner::Configuration> drawn;

@@ -23,8 +23,7 @@ struct ConnectionBound {
 };
 
 ConnectionBound connection_bound(const Field& field, const Configuration& start,
-                                 const Configuration& goal,
-                                 std::size_t max_expansions = 5'000'000);
+                                 const Configuration& goal, std::size_t max_expansions = 5'000'000);
 
 // The widest reach along a sequence of configurations and the index where it is (0 when empty).
 struct WidestReach {

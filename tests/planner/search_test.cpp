@@ -533,9 +533,10 @@ TEST(ConnectionBound, MatchesBruteForceOnRandomFields) {
     EXPECT_GE(plan_widest, bound.reach - 1e-12);
     if (plan_widest > bound.reach + 1e-9) ++above;
   }
-  std::printf("connection bound: %d instances with a path (%d plans wider than the bound), %d "
-              "without\n",
-              found, above, no_path);
+  std::printf(
+      "connection bound: %d instances with a path (%d plans wider than the bound), %d "
+      "without\n",
+      found, above, no_path);
   EXPECT_GE(found, 100);
   EXPECT_GE(no_path, 100);
   EXPECT_GE(above, 5) << "the sample must hold plans the bound tells apart";
