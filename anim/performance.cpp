@@ -46,6 +46,12 @@ constexpr double kHeelMax = 75.0 * kDegree;
 constexpr double kKneeOpen = 50.0 * kDegree;  // knee direction at most this far from the toes
 constexpr double kKneeShare = 0.4;  // share of the shank's sideways lean taken by the knee
 constexpr double kHeelComfort = 20.0 * kDegree;  // search: heel raises above this cost
+// Per dancer, what (heel raise - kHeelComfort)^2 costs in the key search. The tail dancer's
+// back heel rises as it leans forward to the waist (a bow stance), so its raise costs a tenth:
+// the hands then stay on the waist in half as many off samples (docs/anim.md, Search). The head
+// dancer keeps the full weight: with a tenth its keys let a leg overstretch mid-step, and the
+// per-frame pelvis constraint then dropped its pelvis 0.3 m in 60 ms (grid seed 5).
+constexpr std::array<double, 2> kHeelWeight{1e3, 1e2};
 // The lion head in the head dancer's chest frame, and its handles in the lion head's frame
 // (for a 1.75 m dancer; scaled with height).
 constexpr Vec3 kLionHeadAnchor{0.38, 0.0, 0.52};
@@ -139,6 +145,17 @@ double soft_limit(double x, DofRange r) {
   if (a <= edge) return x;
   const double z = (a - edge) / m;
   return mid + (y > 0.0 ? 1.0 : -1.0) * (edge + m * z / (1.0 + z));
+}
+
+// d soft_limit(x, r) / dx: 1 inside, falling towards 0 far outside (continuous).
+double soft_limit_slope(double x, DofRange r) {
+  const double mid = 0.5 * (r.min + r.max), half = 0.45 * (r.max - r.min);
+  if (!(half > 0.0)) return 0.0;
+  const double m = 0.2 * half, edge = half - m;
+  const double a = std::fabs(x - mid);
+  if (a <= edge) return 1.0;
+  const double z = (a - edge) / m;
+  return 1.0 / ((1.0 + z) * (1.0 + z));
 }
 
 // Knee direction: the knee goes where the shank stays in the foot's own vertical plane (no
@@ -293,7 +310,13 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
         const Vec3 e = euler_yxz(pelvis_inv * leg.upper);
         const double c = e.z;
         const double ca = euler_yxz(conjugate(leg.lower) * foot).z;
-        double turn = soft_limit(c, twist) - c + ca - soft_limit(ca, foot_twist);
+        // A Newton step on the sum of both excesses: where the hip and the ankle are both past
+        // their soft limits each gains on the turn, and a full step for each overshot (the
+        // rounds then swung the knee by +118, -67, +34 degrees, a knee flip between samples).
+        const double gain =
+            (1.0 - soft_limit_slope(c, twist)) + (1.0 - soft_limit_slope(ca, foot_twist));
+        double turn = (soft_limit(c, twist) - c + ca - soft_limit(ca, foot_twist)) /
+                      smooth_max(gain, 1.0, 0.25);
         // Abduction guard, for a swinging leg (faded in with relax): the turn that takes the
         // hip's abduction back towards its soft limit, from its rate of change with the turn
         // (a finite difference; regularised where the turn barely changes it).
@@ -1095,7 +1118,8 @@ void Performance::build_keys() {
       const DancerPoses p = evaluate(t, both);
       cost += 1e6 * (p.unreached_by[d] + double(check_limits(p.pose[d]).size()));
       for (int side = 0; side < 2; ++side)
-        cost += 1e3 * std::pow(std::max(0.0, p.heel_raise[2 * d + side] - kHeelComfort), 2.0);
+        cost += kHeelWeight[d] *
+                std::pow(std::max(0.0, p.heel_raise[2 * d + side] - kHeelComfort), 2.0);
       if (both) {
         // The linear part makes a few millimetres cost more than leaving the preferred bend.
         cost += 1e3 * p.grip_gap * p.grip_gap + 20.0 * p.grip_gap;

@@ -82,29 +82,27 @@ double sole_penetration(const Sole& sole, const planner::Piles& piles) {
   return deepest;
 }
 
-struct JerkTracker {
-  std::array<std::array<Vec3, 2 * kJointCount>, 4> ring{};
-  int count = 0;
-  double max = 0.0;
-  void add(const DancerPoses& p, double dt) {
-    auto& slot = ring[count % 4];
-    for (int d = 0; d < 2; ++d)
-      for (int j = 0; j < kJointCount; ++j)
-        slot[d * kJointCount + j] = p.world[d][j].translation;
-    ++count;
-    if (count < 4) return;
-    const auto& a = ring[(count - 4) % 4];
-    const auto& b = ring[(count - 3) % 4];
-    const auto& c = ring[(count - 2) % 4];
-    const auto& e = ring[(count - 1) % 4];
-    for (int j = 0; j < 2 * kJointCount; ++j) {
-      const Vec3 jerk = (1.0 / (dt * dt * dt)) * (e[j] - 3.0 * c[j] + 3.0 * b[j] - a[j]);
-      max = std::max(max, length(jerk));
-    }
-  }
-};
-
 }  // namespace
+
+double JerkTracker::add(const DancerPoses& p, double dt) {
+  auto& slot = ring_[count_ % 4];
+  for (int d = 0; d < 2; ++d)
+    for (int j = 0; j < kJointCount; ++j)
+      slot[d * kJointCount + j] = p.world[d][j].translation;
+  ++count_;
+  if (count_ < 4) return 0.0;
+  const auto& a = ring_[(count_ - 4) % 4];
+  const auto& b = ring_[(count_ - 3) % 4];
+  const auto& c = ring_[(count_ - 2) % 4];
+  const auto& e = ring_[(count_ - 1) % 4];
+  double latest = 0.0;
+  for (int j = 0; j < 2 * kJointCount; ++j) {
+    const Vec3 jerk = (1.0 / (dt * dt * dt)) * (e[j] - 3.0 * c[j] + 3.0 * b[j] - a[j]);
+    latest = std::max(latest, length(jerk));
+  }
+  max_ = std::max(max_, latest);
+  return latest;
+}
 
 double foot_penetration(const Performance& perf, const DancerPoses& p) {
   double deepest = 0.0;
@@ -200,7 +198,7 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
   }
   r.worst_limit_excess_deg = worst_excess / kDegree;
   r.interpenetration_mm = std::max(0.0, -1e3 * r.min_body_distance_m);
-  r.max_joint_jerk = jerk.max;
+  r.max_joint_jerk = jerk.max();
 
   // Dimensionless jerk of each swing, sampled finely.
   double sum = 0.0;

@@ -1,6 +1,7 @@
 #pragma once
 // Measured quality of a performance, sampled over its whole length (docs/anim.md, "Quality").
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -49,6 +50,9 @@ struct QualityReport {
 
   // Smoothness
   double max_joint_jerk = 0.0;  // m/s^3, world joint positions (third differences)
+  // A pop: a joint jerking harder than this from one 96 Hz sample to the next (a knee flipping,
+  // a trunk jumping between two fits) is faulty; smooth stepping stays under about 110,000.
+  static constexpr double kPopJerk = 150000.0;
   // Dimensionless squared jerk of each swinging sole, (T^5 / L^2) * integral |x'''|^2 dt
   // (T duration, L path length; 720 for a straight minimum-jerk move).
   double max_dimensionless_jerk = 0.0;
@@ -56,6 +60,19 @@ struct QualityReport {
 
   // Hook for the costume: the largest stretch of the lion's cloth, filled by the costume code.
   std::optional<double> costume_stretch;
+};
+
+// Third differences of every joint's world position over samples dt apart: add() gives the
+// largest joint jerk at the latest sample (m/s^3; 0 until four samples are in).
+class JerkTracker {
+ public:
+  double add(const DancerPoses& p, double dt);
+  double max() const { return max_; }
+
+ private:
+  std::array<std::array<Vec3, 2 * kJointCount>, 4> ring_{};
+  int count_ = 0;
+  double max_ = 0.0;
 };
 
 QualityReport measure_quality(const Performance& performance, const QualityOptions& options = {});

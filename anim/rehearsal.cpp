@@ -32,13 +32,15 @@ Performed perform(const Performance& performance, double rate) {
   Performed out;
   const int samples = int(performance.duration() * rate);
   std::size_t step = 0;
+  JerkTracker jerk;
   for (int i = 0; i <= samples; ++i) {
     const double t = i / rate;
     const DancerPoses p = performance.pose_at(t);
+    const bool pop = jerk.add(p, 1.0 / rate) > QualityReport::kPopJerk;
     while (step + 1 < performance.steps() && performance.step_begin(step + 1) <= t)
       ++step;
     if (QualityReport::hands_off_waist(p)) count(out.off_waist, step);
-    bool faulty = p.unreached > 0 || !check_limits(p.pose[kHeadDancer]).empty() ||
+    bool faulty = pop || p.unreached > 0 || !check_limits(p.pose[kHeadDancer]).empty() ||
                   !check_limits(p.pose[kTailDancer]).empty() ||
                   foot_penetration(performance, p) > kPenetrationFault;
     if (!faulty) {

@@ -16,7 +16,7 @@ namespace {
 
 // Bump when the planner's results change for the same input.
 constexpr const char* kPlannerRevision = "planner-2";
-constexpr const char* kRehearsalRevision = "rehearsal-3";
+constexpr const char* kRehearsalRevision = "rehearsal-4";
 
 bool read_cache(const std::filesystem::path& file, const std::string& key,
                 const shot::PlannerInput& input, planner::Plan& plan) {

@@ -59,7 +59,7 @@ TEST(Quality, AllBarsOnGeneratedLayouts) {
     EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
     // No pop: the tail posture's fit once jumped 38.6 degrees between two minima of its reach
     // from one sample to the next (852,417 m/s^3 on random seed 5; now at most 76,521).
-    EXPECT_LE(r.max_joint_jerk, 150000.0) << c.name;
+    EXPECT_LE(r.max_joint_jerk, QualityReport::kPopJerk) << c.name;
   }
 }
 
@@ -92,11 +92,12 @@ TEST(Quality, GripReachesTheWaist) {
 }
 
 // What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
-// every bar, and the hands on the waist far more often than on the paper's plans (16 % of the
-// samples off the waist there; docs/anim.md, "Status"). Measured: 0.9 % over the 24 plans, at
-// most 6.2 % in one, at most 2.4 % per kind (1.2, 8.4 and 3.5 % before the tail dancer's taller
-// key candidate; 2.9, 8.4 and 5.4 % without the rehearsal's grip rounds; 4.2, 15.0 and 7.6 %
-// before the generated start and goal stances were kept within reach).
+// every bar, no pop, and the hands on the waist far more often than on the paper's plans (about
+// 9 % of the samples off the waist there; docs/anim.md, "Status"). Measured: 0.6 % over the 24
+// plans, at most 6.3 % in one, at most 1.5 % per kind (0.9, 6.2 and 2.4 % before the tail
+// dancer's heel raise cost a tenth and the knee's twist guard took Newton steps; 1.2, 8.4 and
+// 3.5 % before the tail dancer's taller key candidate; 2.9, 8.4 and 5.4 % without the
+// rehearsal's grip rounds).
 class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
 
 TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
@@ -116,10 +117,11 @@ TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
     EXPECT_EQ(r.limit_violations, 0) << c.name << " worst " << r.worst_limit_dof;
     EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
     EXPECT_EQ(r.sole_outside_plate, 0) << c.name;
-    EXPECT_LE(r.grip_off_fraction, 0.08) << c.name;
+    EXPECT_LE(r.max_joint_jerk, QualityReport::kPopJerk) << c.name;
+    EXPECT_LE(r.grip_off_fraction, 0.07) << c.name;
     off += r.grip_off_fraction / 6.0;
   }
-  EXPECT_LE(off, 0.03) << "mean share of samples with the hands off the waist";
+  EXPECT_LE(off, 0.02) << "mean share of samples with the hands off the waist";
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -170,6 +172,28 @@ TEST(Quality, FootPenetrationSeesSolesInPlates) {
 }
 
 // A step far beyond a leg's reach: the measures must see it.
+// The jerk tracker (the quality report's and the rehearsal's pop test): steady motion has none;
+// one joint 10 cm out of place for one sample is a pop, 3 x 0.1 m / dt^3 = 265,421 m/s^3 at 96 Hz
+// in the third differences of the two samples after it (88,474 in the first and the last).
+TEST(Quality, JerkTrackerSeesAPop) {
+  JerkTracker steady, popped;
+  const double dt = 1.0 / 96.0;
+  for (int i = 0; i < 12; ++i) {
+    DancerPoses p;
+    for (int d = 0; d < 2; ++d)
+      for (int j = 0; j < kJointCount; ++j)
+        p.world[d][j].translation = {0.5 * i * dt, 0.1 * j, 1.0 + 0.2 * (i * dt) * (i * dt)};
+    EXPECT_LT(steady.add(p, dt), 1e-6) << i;
+    if (i == 6) p.world[1][kRKnee].translation.z += 0.1;
+    const double jerk = popped.add(p, dt);
+    if (i == 7 || i == 8) {
+      EXPECT_GT(jerk, QualityReport::kPopJerk) << i;
+    }
+  }
+  EXPECT_LT(steady.max(), 1e-6);
+  EXPECT_NEAR(popped.max(), 3.0 * 0.1 / (dt * dt * dt), 1.0);
+}
+
 TEST(Quality, MeasuresSeeBadMotion) {
   const planner::Piles piles{
       {1.1, 0.25, 1.0}, {1.1, -0.25, 1.0}, {0.0, 0.25, 1.0}, {0.0, -0.25, 1.0}, {3.5, 0.25, 1.0}};

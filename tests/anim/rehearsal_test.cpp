@@ -76,13 +76,14 @@ TEST(Rehearsal, ACleanPlanIsKept) {
   expect_search_rebuilds(r);
 }
 
-// Competition seed 2 with a shot file's limits and costs (the dancers may stand 0.6 m apart),
+// Competition seed 5 with a shot file's limits and costs (the dancers may stand 0.6 m apart),
 // without grip rounds: the planner's own plan has faulty samples, the rehearsed one meets every
-// bar. (Every paper's-cost plan of seeds 1-12 of every kind performs cleanly since the tail
+// bar (competition seed 2's own plan performs cleanly since the knee's twist guard takes Newton
+// steps). (Every paper's-cost plan of seeds 1-12 of every kind performs cleanly since the tail
 // dancer may stand taller; competition seed 8 was the last with faults, an ankle past its twist
 // range at a lift-off.)
 TEST(Rehearsal, FaultyStepsAreReplannedRound) {
-  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(2)}}) {
+  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(5)}}) {
     const Rehearsed r = rehearsed_for_shot(kind, seed, without_grip_rounds());
     const std::string name = std::string(planner::layout_name(kind)) + " " + std::to_string(seed);
     ASSERT_EQ(r.own.status, planner::PlanStatus::kFound) << name;
@@ -110,12 +111,13 @@ TEST(Rehearsal, FaultyStepsAreReplannedRound) {
   }
 }
 
-// Grid seed 3, a shot file's costs: the planner's own plan performs cleanly, with the hands off
-// the waist in 6 % of its samples (two steps at the far end of the tail dancer's reach); the
-// grip rounds go round them to a clean plan with the hands on the waist throughout (measured:
-// 4 rounds, 0 samples off). Deterministic, and the kept plan's searches rebuild it.
+// Grid seed 1, a shot file's costs: the planner's own plan performs cleanly, with the hands off
+// the waist in 96 of its samples; the grip rounds go round those steps to a clean plan with the
+// hands on the waist throughout (measured: 3 rounds, 0 samples off; grid seed 3's own plan, 6 %
+// off before the tail dancer's heel raise cost a tenth, is 1.2 % off now). Deterministic, and the
+// kept plan's searches rebuild it.
 TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
-  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 3);
+  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 1);
   ASSERT_EQ(r.own.status, planner::PlanStatus::kFound);
   EXPECT_EQ(r.rehearsal.rounds, 0);
   EXPECT_EQ(r.rehearsal.first_faulty_samples, 0);
@@ -124,7 +126,7 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   const QualityReport own = measure_quality(Performance(r.layout.piles, r.own.configurations));
   // The rehearsal's samples are the quality report's (96 Hz), up to rounding at a sample time.
   EXPECT_NEAR(r.rehearsal.first_off_waist_samples, samples_off_the_waist(own), 1);
-  EXPECT_GT(own.grip_off_fraction, 0.03);
+  EXPECT_GT(own.grip_off_fraction, 0.02);
 
   const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
   EXPECT_NE(plan, r.own.configurations);
@@ -138,13 +140,13 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   EXPECT_EQ(kept.ik_failures, 0);
   EXPECT_GE(kept.min_body_distance_m, 0.0);
 
-  EXPECT_EQ(rehearsed_for_shot(planner::LayoutKind::kGrid, 3).rehearsal.plan.configurations, plan);
+  EXPECT_EQ(rehearsed_for_shot(planner::LayoutKind::kGrid, 1).rehearsal.plan.configurations, plan);
   expect_search_rebuilds(r);
 }
 
 // No grip rounds asked for: the clean plan is kept, hands off the waist or not.
 TEST(Rehearsal, NoGripRoundsKeepTheCleanPlan) {
-  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 3, without_grip_rounds());
+  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 1, without_grip_rounds());
   EXPECT_EQ(r.rehearsal.grip_rounds, 0);
   EXPECT_GT(r.rehearsal.off_waist_samples, 0);
   EXPECT_EQ(r.rehearsal.off_waist_samples, r.rehearsal.first_off_waist_samples);
