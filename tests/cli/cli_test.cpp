@@ -320,12 +320,13 @@ TEST(CliPiles, GeneratedGridIsPlannable) {
   EXPECT_EQ(read_file(dir / "x.json"), read_file(dir / "y.json"));
 }
 
-// `plan` rehearses by default: on competition seed 3 the animator cannot perform one of the
-// planner's steps cleanly, so the plan printed is replanned round it (what animate and render
-// use); --no-rehearsal prints the planner's own.
+// `plan` rehearses by default: on competition seed 1 the animator cannot perform some of the
+// planner's steps cleanly, so the plan printed is replanned round them (what animate and render
+// use); --no-rehearsal prints the planner's own. (Competition seed 3, used before, performs
+// cleanly since the knee's twist guard takes Newton steps.)
 TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
   TempDir dir;
-  Result r = run(dir.path(), {"piles", "--layout", "competition", "--seed", "3", "-o", "q.json"});
+  Result r = run(dir.path(), {"piles", "--layout", "competition", "--seed", "1", "-o", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
   r = run(dir.path(), {"plan", "q.json", "--json"});
   ASSERT_EQ(r.code, 0) << describe(r);
@@ -343,7 +344,7 @@ TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
 
   r = run(dir.path(), {"plan", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 1 step, 0 faulty samples left"))
+  EXPECT_TRUE(contains(r.out, "rehearsed: 3 replans round 4 steps, 0 faulty samples left"))
       << describe(r);
   // animate rehearses as plan does and gives the same account of it, grip rounds included.
   const std::size_t at = r.out.find("; rehearsed:");
