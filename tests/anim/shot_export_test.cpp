@@ -10,54 +10,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <iostream>
 #include <map>
 #include <set>
 
 #include "anim/cast.h"
+#include "anim/gltf_builder.h"
 #include "anim/lion_rig.h"
 #include "anim/skinning.h"
 #include "tests/anim/anim_cases.h"
 
 namespace liondance::anim {
 namespace {
-
-// One accessor's elements as doubles (float, unsigned byte and unsigned short components).
-std::vector<double> read_accessor(const tinygltf::Model& m, int index) {
-  const tinygltf::Accessor& a = m.accessors[index];
-  const tinygltf::BufferView& view = m.bufferViews[a.bufferView];
-  const auto& data = m.buffers[view.buffer].data;
-  const int n = tinygltf::GetNumComponentsInType(a.type);
-  const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
-  const std::size_t stride = view.byteStride ? view.byteStride : std::size_t(n * size);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < a.count; ++i)
-    for (int c = 0; c < n; ++c) {
-      const unsigned char* p = data.data() + view.byteOffset + a.byteOffset + i * stride + c * size;
-      switch (a.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-          float f;
-          std::memcpy(&f, p, 4);
-          out.push_back(f);
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-          std::uint16_t u;
-          std::memcpy(&u, p, 2);
-          out.push_back(u);
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-          out.push_back(*p);
-          break;
-        default:
-          ADD_FAILURE() << "unexpected component type " << a.componentType;
-      }
-    }
-  return out;
-}
 
 // Every node's world matrix (glTF axes) at keyframe `key` of the first animation.
 std::vector<Mat4> world_at_key(const tinygltf::Model& m, int key) {
@@ -73,7 +38,8 @@ std::vector<Mat4> world_at_key(const tinygltf::Model& m, int key) {
   const tinygltf::Animation& anim = m.animations.at(0);
   for (const tinygltf::AnimationChannel& ch : anim.channels) {
     const tinygltf::AnimationSampler& s = anim.samplers[ch.sampler];
-    const std::vector<double> out = read_accessor(m, s.output);
+    const std::vector<float> out =
+        detail::read_floats(m, s.output, ch.target_path == "rotation" ? 4 : 3);
     const int row = s.interpolation == "CUBICSPLINE" ? 3 * key + 1 : key;
     if (ch.target_path == "translation")
       local[ch.target_node].translation = {out[3 * row], out[3 * row + 1], out[3 * row + 2]};
@@ -105,7 +71,7 @@ std::vector<Mat4> world_at_key(const tinygltf::Model& m, int key) {
 std::vector<std::vector<Vec3>> file_skinned(const tinygltf::Model& m, const tinygltf::Node& node,
                                             const std::vector<Mat4>& world) {
   const tinygltf::Skin& skin = m.skins.at(node.skin);
-  const std::vector<double> ibm = read_accessor(m, skin.inverseBindMatrices);
+  const std::vector<float> ibm = detail::read_floats(m, skin.inverseBindMatrices, 16);
   std::vector<Mat4> joint_matrix;
   for (std::size_t k = 0; k < skin.joints.size(); ++k) {
     Mat4 b;
@@ -116,15 +82,15 @@ std::vector<std::vector<Vec3>> file_skinned(const tinygltf::Model& m, const tiny
   }
   std::vector<std::vector<Vec3>> out;
   for (const tinygltf::Primitive& prim : m.meshes.at(node.mesh).primitives) {
-    const auto pos = read_accessor(m, prim.attributes.at("POSITION"));
-    const auto joints = read_accessor(m, prim.attributes.at("JOINTS_0"));
-    const auto weights = read_accessor(m, prim.attributes.at("WEIGHTS_0"));
+    const auto pos = detail::read_floats(m, prim.attributes.at("POSITION"), 3);
+    const auto joints = detail::read_uints(m, prim.attributes.at("JOINTS_0"), 4);
+    const auto weights = detail::read_floats(m, prim.attributes.at("WEIGHTS_0"), 4);
     std::vector<Vec3> skinned;
     for (std::size_t v = 0; 3 * v < pos.size(); ++v) {
       const Vec3 p{pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]};
       Vec3 q{0, 0, 0};
       for (int s = 0; s < 4; ++s)
-        q += weights[4 * v + s] * joint_matrix[std::size_t(joints[4 * v + s])].transform_point(p);
+        q += weights[4 * v + s] * joint_matrix[joints[4 * v + s]].transform_point(p);
       skinned.push_back({q.x, -q.z, q.y});  // glTF (x, y, z) is liondance's (x, -z, y)
     }
     out.push_back(std::move(skinned));
@@ -149,12 +115,12 @@ TEST(ShotExport, FileSkinsAsLiondanceDoesAtEveryKeyframe) {
         << err;
     // A node is a joint with one inverse bind matrix across all skins (Blender builds one
     // armature with one rest pose per node).
-    std::map<int, std::set<std::vector<double>>> ibms_of_node;
+    std::map<int, std::set<std::vector<float>>> ibms_of_node;
     for (const tinygltf::Skin& skin : m.skins) {
-      const std::vector<double> ibm = read_accessor(m, skin.inverseBindMatrices);
+      const std::vector<float> ibm = detail::read_floats(m, skin.inverseBindMatrices, 16);
       for (std::size_t k = 0; k < skin.joints.size(); ++k)
         ibms_of_node[skin.joints[k]].insert(
-            std::vector<double>(ibm.begin() + 16 * k, ibm.begin() + 16 * (k + 1)));
+            std::vector<float>(ibm.begin() + 16 * k, ibm.begin() + 16 * (k + 1)));
     }
     for (const auto& [node, ibms] : ibms_of_node)
       EXPECT_EQ(ibms.size(), 1u) << m.nodes[node].name;
