@@ -58,7 +58,7 @@ struct Connection {
 std::string connection_summary(const Connection& c) {
   std::string out =
       fmt::format("; widest reach {:.2f} m (configuration {})", c.widest.reach, c.widest.index);
-  if (c.bound.status != planner::ConnectionBound::Status::kFound)
+  if (c.bound.status != planner::PlanStatus::kFound)
     return out + ", the field's least not found within the search limit";
   if (c.widest.reach <= c.bound.reach + 1e-9)
     return out +
@@ -86,7 +86,7 @@ ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
     if (connection) {
       ordered_json c = {{"widest_reach", connection->widest.reach},
                         {"widest_at", connection->widest.index}};
-      const bool bounded = connection->bound.status == planner::ConnectionBound::Status::kFound;
+      const bool bounded = connection->bound.status == planner::PlanStatus::kFound;
       c["least_widest_reach"] = bounded ? ordered_json(connection->bound.reach) : nullptr;
       c["least_widest_configuration"] =
           bounded ? configuration_json(connection->bound.widest) : nullptr;

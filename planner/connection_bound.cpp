@@ -29,17 +29,19 @@ ConnectionBound connection_bound(const Field& field, const Configuration& start,
   using Entry = std::tuple<double, std::uint64_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   const std::uint64_t start_key = start.key(), goal_key = goal.key();
-  labels[start_key] = {connection_reach(piles, start), start_key, false};
-  open.emplace(labels[start_key].reach, start_key);
+  const double start_reach = connection_reach(piles, start);
+  labels[start_key] = {start_reach, start_key, false};
+  open.emplace(start_reach, start_key);
 
   while (!open.empty()) {
     const auto [reach, key] = open.top();
     open.pop();
     Label& label = labels[key];
-    if (label.closed || reach > label.reach) continue;
+    // A node's best entry leaves the queue before any worse one, so closed covers stale ones.
+    if (label.closed) continue;
     label.closed = true;
     if (key == goal_key) {
-      out.status = ConnectionBound::Status::kFound;
+      out.status = PlanStatus::kFound;
       out.reach = reach;
       for (std::uint64_t k = key;; k = labels[k].parent) {
         out.path.push_back(Configuration::from_key(k));
@@ -50,7 +52,7 @@ ConnectionBound connection_bound(const Field& field, const Configuration& start,
       return out;
     }
     if (++out.expanded > max_expansions) {
-      out.status = ConnectionBound::Status::kGaveUp;
+      out.status = PlanStatus::kGaveUp;
       return out;
     }
     const Configuration q = Configuration::from_key(key);

@@ -9,11 +9,12 @@
 
 #include "planner/configuration.h"
 #include "planner/field.h"
+#include "planner/search.h"
 
 namespace liondance::planner {
 
 struct ConnectionBound {
-  enum class Status { kFound, kNoPath, kGaveUp } status = Status::kNoPath;
+  PlanStatus status = PlanStatus::kNoPath;  // kGaveUp beyond max_expansions, as a plan
   // The least widest reach of any legal path (connection_reach, metres), and a path that
   // attains it with its widest configuration.
   double reach = 0.0;

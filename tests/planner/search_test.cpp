@@ -507,12 +507,12 @@ TEST(ConnectionBound, MatchesBruteForceOnRandomFields) {
     const lp::ConnectionBound bound = lp::connection_bound(field, start, goal);
     if (std::isinf(expected)) {
       ++no_path;
-      EXPECT_EQ(bound.status, lp::ConnectionBound::Status::kNoPath);
+      EXPECT_EQ(bound.status, lp::PlanStatus::kNoPath);
       EXPECT_TRUE(bound.path.empty());
       continue;
     }
     ++found;
-    ASSERT_EQ(bound.status, lp::ConnectionBound::Status::kFound);
+    ASSERT_EQ(bound.status, lp::PlanStatus::kFound);
     EXPECT_NEAR(bound.reach, expected, 1e-12);
     // The path is a legal sequence of single steps whose widest stance is the bound.
     lp::Plan as_plan;
@@ -548,13 +548,10 @@ TEST(ConnectionBound, IllegalEndsHaveNoPathAndTheLimitGivesUp) {
   const lp::Configuration start{{at(2, 0), at(2, 2), at(0, 0), at(0, 2)}};
   const lp::Configuration goal{{at(9, 0), at(9, 2), at(7, 0), at(7, 2)}};
   const lp::ConnectionBound bound = lp::connection_bound(field, start, goal);
-  ASSERT_EQ(bound.status, lp::ConnectionBound::Status::kFound);
+  ASSERT_EQ(bound.status, lp::PlanStatus::kFound);
   EXPECT_GT(bound.expanded, 1u);
-  EXPECT_EQ(lp::connection_bound(field, start, goal, 1).status,
-            lp::ConnectionBound::Status::kGaveUp);
+  EXPECT_EQ(lp::connection_bound(field, start, goal, 1).status, lp::PlanStatus::kGaveUp);
   const lp::Configuration crossed{{at(2, 2), at(2, 0), at(0, 0), at(0, 2)}};
-  EXPECT_EQ(lp::connection_bound(field, crossed, goal).status,
-            lp::ConnectionBound::Status::kNoPath);
-  EXPECT_EQ(lp::connection_bound(field, start, crossed).status,
-            lp::ConnectionBound::Status::kNoPath);
+  EXPECT_EQ(lp::connection_bound(field, crossed, goal).status, lp::PlanStatus::kNoPath);
+  EXPECT_EQ(lp::connection_bound(field, start, crossed).status, lp::PlanStatus::kNoPath);
 }
