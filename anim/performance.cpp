@@ -136,26 +136,21 @@ constexpr double kSwivelProbe = 1e-3;               // radians, for the guards' 
 constexpr double kAbductionMargin = 4.0 * kDegree;  // the guard acts this near the limits
 
 // x kept inside the middle 90% of [r.min, r.max]: unchanged up to 80% of that half-width,
-// then approaching its edge asymptotically (C1). A locked range [m, m] gives m.
-double soft_limit(double x, DofRange r) {
+// then approaching its edge asymptotically (C1). A locked range [m, m] gives m. With `slope`,
+// also d soft_limit / dx there: 1 inside, falling towards 0 far outside (continuous).
+double soft_limit(double x, DofRange r, double* slope = nullptr) {
   const double mid = 0.5 * (r.min + r.max), half = 0.45 * (r.max - r.min);
-  if (!(half > 0.0)) return mid;
+  if (slope) *slope = 1.0;
+  if (!(half > 0.0)) {
+    if (slope) *slope = 0.0;
+    return mid;
+  }
   const double m = 0.2 * half, edge = half - m;
   const double y = x - mid, a = std::fabs(y);
   if (a <= edge) return x;
   const double z = (a - edge) / m;
+  if (slope) *slope = 1.0 / ((1.0 + z) * (1.0 + z));
   return mid + (y > 0.0 ? 1.0 : -1.0) * (edge + m * z / (1.0 + z));
-}
-
-// d soft_limit(x, r) / dx: 1 inside, falling towards 0 far outside (continuous).
-double soft_limit_slope(double x, DofRange r) {
-  const double mid = 0.5 * (r.min + r.max), half = 0.45 * (r.max - r.min);
-  if (!(half > 0.0)) return 0.0;
-  const double m = 0.2 * half, edge = half - m;
-  const double a = std::fabs(x - mid);
-  if (a <= edge) return 1.0;
-  const double z = (a - edge) / m;
-  return 1.0 / ((1.0 + z) * (1.0 + z));
 }
 
 // Knee direction: the knee goes where the shank stays in the foot's own vertical plane (no
@@ -313,10 +308,11 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
         // A Newton step on the sum of both excesses: where the hip and the ankle are both past
         // their soft limits each gains on the turn, and a full step for each overshot (the
         // rounds then swung the knee by +118, -67, +34 degrees, a knee flip between samples).
-        const double gain =
-            (1.0 - soft_limit_slope(c, twist)) + (1.0 - soft_limit_slope(ca, foot_twist));
-        double turn = (soft_limit(c, twist) - c + ca - soft_limit(ca, foot_twist)) /
-                      smooth_max(gain, 1.0, 0.25);
+        double c_slope = 1.0, ca_slope = 1.0;
+        const double c_soft = soft_limit(c, twist, &c_slope);
+        const double ca_soft = soft_limit(ca, foot_twist, &ca_slope);
+        const double gain = (1.0 - c_slope) + (1.0 - ca_slope);
+        double turn = (c_soft - c + ca - ca_soft) / smooth_max(gain, 1.0, 0.25);
         // Abduction guard, for a swinging leg (faded in with relax): the turn that takes the
         // hip's abduction back towards its soft limit, from its rate of change with the turn
         // (a finite difference; regularised where the turn barely changes it).
