@@ -1,6 +1,8 @@
 // Median time per plan and nodes expanded, for each algorithm, on random fields of 60 (the
 // paper's size), 500, 2,000 and 10,000 piles crossed from one end to the other; and the default
-// algorithm with the connection term on, as shot files plan (`connected`, up to 2,000 piles).
+// algorithm with the connection term on, as shot files plan (`connected`, up to 2,000 piles);
+// and the connection bound on the same fields (`connection_bound`, which `liondance plan` runs
+// after every plan).
 //
 //   build/bin/planner_bench --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 
@@ -9,6 +11,7 @@
 #include <map>
 #include <memory>
 
+#include "planner/connection_bound.h"
 #include "planner/layout.h"
 #include "planner/search.h"
 
@@ -58,6 +61,21 @@ void plan(benchmark::State& state, lp::Algorithm algorithm, bool connected = fal
   state.counters["cost"] = result.cost;
 }
 
+void bound(benchmark::State& state) {
+  Case& c = field(int(state.range(0)));
+  lp::ConnectionBound result;
+  for (auto _ : state) {
+    result = lp::connection_bound(c.planner->field(), c.layout.start, c.layout.goal);
+    benchmark::ClobberMemory();
+  }
+  if (result.status != lp::PlanStatus::kFound) {
+    state.SkipWithError("no connection bound");
+    return;
+  }
+  state.counters["expanded"] = double(result.expanded);
+  state.counters["reach"] = result.reach;
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {60, 500, 2000, 10000})
     b->Arg(n);
@@ -70,6 +88,13 @@ BENCHMARK_CAPTURE(plan, bfp, lp::Algorithm::kBestFirst)->Apply(sizes);
 BENCHMARK_CAPTURE(plan, weighted, lp::Algorithm::kWeightedAStar)->Apply(sizes);
 BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)->Apply(sizes);
 BENCHMARK_CAPTURE(plan, connected, lp::Algorithm::kWeightedAStar, true)
+    ->Arg(60)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK(bound)
+    ->Name("connection_bound")
     ->Arg(60)
     ->Arg(500)
     ->Arg(2000)
