@@ -49,8 +49,9 @@
 // the stance's centre from the anchor wins. The goal uses none of the start's piles.
 //
 // Solvable: Planner(piles, limits).plan(start, goal) with the default options and at most
-// 2,000,000 expansions must find a plan, else the next attempt runs with a seed derived from
-// (kind, seed, attempt); after 16 attempts std::runtime_error.
+// 2,000,000 expansions must find a plan, and the connection bound (least widest reach of any
+// path) must be within 1.5 m, else the next attempt runs with a seed derived from (kind,
+// seed, attempt); after 16 attempts std::runtime_error.
 //
 // --tall K (the paper's Figure 8): with the found plan, the piles it steps on (not the start's
 // or goal's) are tried, those stepped on nearest the middle of the plan first: one is raised
@@ -71,11 +72,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 
 #include "core/det_math.h"
+#include "planner/connection_bound.h"
 #include "planner/legality.h"
 #include "planner/search.h"
 
@@ -129,6 +132,10 @@ constexpr double kTallMargin = 0.4;
 // 1.5 m). Scoring all of it moved most layouts' stances, and the paper's-cost plans from them
 // brought the animator joint-limit and body-contact faults it has no answer for yet.
 constexpr double kStanceReachFree = 4.0;
+// Crossable connected: some legal path from start to goal keeps connection_reach within this
+// (connection_cost 4), the reach at which the tail dancer's hands still find the head
+// dancer's waist standing (anim.md, Status). A field that forces more makes the dancers let go.
+constexpr double kConnectedReach = 1.5;
 
 // Random numbers ----------------------------------------------------------------------------
 
@@ -552,9 +559,34 @@ SearchOptions check_options() {
   return o;
 }
 
+std::string format_metres(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f m", m);
+  return text;
+}
+
+// Solvable, and crossable without the dancers letting go: a plan exists and the connection
+// bound (the least widest reach of any path) is within kConnectedReach. An empty plan with the
+// reason in `why` otherwise.
 Plan solve(const Piles& piles, const Limits& limits, const Configuration& start,
-           const Configuration& goal) {
-  return Planner(piles, limits).plan(start, goal, check_options());
+           const Configuration& goal, std::string* why = nullptr) {
+  Planner planner(piles, limits);
+  Plan plan = planner.plan(start, goal, check_options());
+  if (plan.status != PlanStatus::kFound) {
+    if (why) *why = "no plan from start to goal (" + std::string(status_name(plan.status)) + ")";
+    return plan;
+  }
+  const ConnectionBound bound = connection_bound(planner.field(), start, goal, kMaxExpansions);
+  if (bound.status != PlanStatus::kFound || bound.reach > kConnectedReach) {
+    if (why)
+      *why = bound.status == PlanStatus::kFound
+                 ? "every path makes the tail dancer reach " + format_metres(bound.reach) +
+                       " for the head dancer's waist (at most " + format_metres(kConnectedReach) +
+                       ")"
+                 : "the connection bound gave up";
+    plan.status = PlanStatus::kNoPath;
+  }
+  return plan;
 }
 
 // The --tall pass: see the comment block at the top.
@@ -651,11 +683,8 @@ Layout generate_layout(const LayoutOptions& options, const Limits& limits) {
       why = "no legal goal stance near the goal end";
       continue;
     }
-    Plan plan = solve(d.piles, limits, *start, *goal);
-    if (plan.status != PlanStatus::kFound) {
-      why = "no plan from start to goal (" + std::string(status_name(plan.status)) + ")";
-      continue;
-    }
+    Plan plan = solve(d.piles, limits, *start, *goal, &why);
+    if (plan.status != PlanStatus::kFound) continue;
     Layout layout{std::move(d.piles), *start, *goal, {}};
     if (options.tall == 0) return layout;
     // A narrow lane may have no pole that can be raised without cutting it: try the next

@@ -111,13 +111,13 @@ TEST(Rehearsal, FaultyStepsAreReplannedRound) {
   }
 }
 
-// Grid seed 1, a shot file's costs: the planner's own plan performs cleanly, with the hands off
-// the waist in 96 of its samples; the grip rounds go round those steps to a clean plan with the
-// hands on the waist throughout (measured: 3 rounds, 0 samples off; grid seed 3's own plan, 6 %
-// off before the tail dancer's heel raise cost a tenth, is 1.2 % off now). Deterministic, and the
+// Grid seed 11, a shot file's costs: the planner's own plan performs cleanly, with the hands off
+// the waist in 75 of its samples (2.7 %); the grip rounds go round those steps to a clean plan
+// with the hands on the waist throughout (measured: 2 rounds, 0 samples off; grid seed 1, used
+// before, is 0.1 % off since generated fields are crossable connected). Deterministic, and the
 // kept plan's searches rebuild it.
 TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
-  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 1);
+  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 11);
   ASSERT_EQ(r.own.status, planner::PlanStatus::kFound);
   EXPECT_EQ(r.rehearsal.rounds, 0);
   EXPECT_EQ(r.rehearsal.first_faulty_samples, 0);
@@ -140,13 +140,13 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   EXPECT_EQ(kept.ik_failures, 0);
   EXPECT_GE(kept.min_body_distance_m, 0.0);
 
-  EXPECT_EQ(rehearsed_for_shot(planner::LayoutKind::kGrid, 1).rehearsal.plan.configurations, plan);
+  EXPECT_EQ(rehearsed_for_shot(planner::LayoutKind::kGrid, 11).rehearsal.plan.configurations, plan);
   expect_search_rebuilds(r);
 }
 
 // No grip rounds asked for: the clean plan is kept, hands off the waist or not.
 TEST(Rehearsal, NoGripRoundsKeepTheCleanPlan) {
-  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 1, without_grip_rounds());
+  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 11, without_grip_rounds());
   EXPECT_EQ(r.rehearsal.grip_rounds, 0);
   EXPECT_GT(r.rehearsal.off_waist_samples, 0);
   EXPECT_EQ(r.rehearsal.off_waist_samples, r.rehearsal.first_off_waist_samples);

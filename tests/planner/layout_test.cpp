@@ -1,5 +1,6 @@
-// Generated layouts: solvable, legal at both ends, within the ranges docs/layouts.md gives,
-// deterministic, and --tall raises real obstacles that the plan then walks around.
+// Generated layouts: solvable, crossable without the dancers letting go, legal at both ends, within
+// the ranges docs/layouts.md gives, deterministic, and --tall raises real obstacles that the plan
+// then walks around.
 
 #include "planner/layout.h"
 
@@ -11,6 +12,7 @@
 #include <string>
 #include <tuple>
 
+#include "planner/connection_bound.h"
 #include "planner/legality.h"
 #include "planner/search.h"
 
@@ -27,6 +29,16 @@ double nearest_neighbour(const lp::Piles& piles, std::size_t i) {
   for (std::size_t j = 0; j < piles.size(); ++j)
     if (j != i) best = std::min(best, std::hypot(piles[i].x - piles[j].x, piles[i].y - piles[j].y));
   return best;
+}
+
+// Some legal path keeps the tail dancer's reach of the head dancer's waist within 1.5 m
+// (docs/layouts.md, Solvable).
+void expect_crossable_connected(const lp::Layout& layout) {
+  const lp::Planner planner(layout.piles, lp::Limits{});
+  const lp::ConnectionBound bound =
+      lp::connection_bound(planner.field(), layout.start, layout.goal);
+  ASSERT_EQ(bound.status, lp::PlanStatus::kFound);
+  EXPECT_LE(bound.reach, 1.5);
 }
 
 TEST_P(EveryLayout, IsSolvableLegalAndWithinItsDocumentedRanges) {
@@ -62,6 +74,7 @@ TEST_P(EveryLayout, IsSolvableLegalAndWithinItsDocumentedRanges) {
     EXPECT_TRUE(lp::check_transition(layout.piles, limits, plan.configurations[i],
                                      plan.configurations[i + 1])
                     .empty());
+  expect_crossable_connected(layout);
 }
 
 TEST_P(EveryLayout, SameSeedGivesBitwiseTheSameField) {
@@ -97,6 +110,7 @@ TEST_P(EveryLayout, TallPolesAreObstaclesThePlanWalksAround) {
       for (int k = 0; k < 4; ++k)
         EXPECT_NE(q[k], r) << "no leg stands on raised pole " << r;
   }
+  expect_crossable_connected(tall);
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
@@ -124,6 +138,7 @@ TEST(Layout, ExplicitCountsAreExact) {
     for (int n : {12, 37, 40}) {
       const lp::Layout layout = lp::generate_layout({kind, n, 7, 0});
       EXPECT_EQ(int(layout.piles.size()), n) << lp::layout_name(kind);
+      expect_crossable_connected(layout);
     }
 }
 
@@ -132,6 +147,7 @@ TEST(Layout, ALargeRandomFieldIsGeneratedAndSolvable) {
   ASSERT_EQ(layout.piles.size(), 2000u);
   const lp::Plan plan = lp::Planner(layout.piles, {}).plan(layout.start, layout.goal);
   EXPECT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
+  expect_crossable_connected(layout);
 }
 
 TEST(Layout, NamesRoundTrip) {
