@@ -75,6 +75,7 @@
 #include <cstdio>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include "core/det_math.h"
@@ -566,27 +567,24 @@ std::string format_metres(double m) {
 }
 
 // Solvable, and crossable without the dancers letting go: a plan exists and the connection
-// bound (the least widest reach of any path) is within kConnectedReach. An empty plan with the
-// reason in `why` otherwise.
-Plan solve(const Piles& piles, const Limits& limits, const Configuration& start,
-           const Configuration& goal, std::string* why = nullptr) {
+// bound (the least widest reach of any path) is within kConnectedReach. The plan, else nothing
+// with the reason in `why`.
+std::optional<Plan> solve(const Piles& piles, const Limits& limits, const Configuration& start,
+                          const Configuration& goal, std::string* why = nullptr) {
   Planner planner(piles, limits);
   Plan plan = planner.plan(start, goal, check_options());
   if (plan.status != PlanStatus::kFound) {
     if (why) *why = "no plan from start to goal (" + std::string(status_name(plan.status)) + ")";
-    return plan;
+    return std::nullopt;
   }
   const ConnectionBound bound = connection_bound(planner.field(), start, goal, kMaxExpansions);
-  if (bound.status != PlanStatus::kFound || bound.reach > kConnectedReach) {
-    if (why)
-      *why = bound.status == PlanStatus::kFound
-                 ? "every path makes the tail dancer reach " + format_metres(bound.reach) +
-                       " for the head dancer's waist (at most " + format_metres(kConnectedReach) +
-                       ")"
-                 : "the connection bound gave up";
-    plan.status = PlanStatus::kNoPath;
-  }
-  return plan;
+  if (bound.status == PlanStatus::kFound && bound.reach <= kConnectedReach) return plan;
+  if (why)
+    *why = bound.status == PlanStatus::kFound
+               ? "every path makes the tail dancer reach " + format_metres(bound.reach) +
+                     " for the head dancer's waist (at most " + format_metres(kConnectedReach) + ")"
+               : "the connection bound gave up";
+  return std::nullopt;
 }
 
 // The --tall pass: see the comment block at the top.
@@ -623,10 +621,10 @@ void raise_tall(Layout& layout, const Limits& limits, Plan plan, int tall) {
       double h = std::min(kTallCap, top + limits.max_step_up + kTallMargin);
       if (!(h > top + limits.max_step_up + 0.05) || !(h > base[p].height)) continue;
       layout.piles[p].height = h;
-      Plan next = solve(layout.piles, limits, layout.start, layout.goal);
-      if (next.status == PlanStatus::kFound) {
+      std::optional<Plan> next = solve(layout.piles, limits, layout.start, layout.goal);
+      if (next) {
         layout.raised.push_back(p);
-        plan = std::move(next);
+        plan = *std::move(next);
         kept = true;
         break;
       }
@@ -683,13 +681,13 @@ Layout generate_layout(const LayoutOptions& options, const Limits& limits) {
       why = "no legal goal stance near the goal end";
       continue;
     }
-    Plan plan = solve(d.piles, limits, *start, *goal, &why);
-    if (plan.status != PlanStatus::kFound) continue;
+    std::optional<Plan> plan = solve(d.piles, limits, *start, *goal, &why);
+    if (!plan) continue;
     Layout layout{std::move(d.piles), *start, *goal, {}};
     if (options.tall == 0) return layout;
     // A narrow lane may have no pole that can be raised without cutting it: try the next
     // attempt's field, keeping the one with the most raised poles.
-    raise_tall(layout, limits, std::move(plan), options.tall);
+    raise_tall(layout, limits, *std::move(plan), options.tall);
     if (int(layout.raised.size()) == options.tall) return layout;
     if (!best_tall || layout.raised.size() > best_tall->raised.size())
       best_tall = std::move(layout);

@@ -32,7 +32,7 @@ double nearest_neighbour(const lp::Piles& piles, std::size_t i) {
 }
 
 // Some legal path keeps the tail dancer's reach of the head dancer's waist within 1.5 m
-// (docs/layouts.md, Solvable).
+// (docs/layouts.md, Always solvable).
 void expect_crossable_connected(const lp::Layout& layout) {
   const lp::Planner planner(layout.piles, lp::Limits{});
   const lp::ConnectionBound bound =
