@@ -72,7 +72,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -82,6 +81,7 @@
 #include "planner/connection_bound.h"
 #include "planner/legality.h"
 #include "planner/search.h"
+#include "planner/text.h"
 
 namespace liondance::planner {
 
@@ -560,12 +560,6 @@ SearchOptions check_options() {
   return o;
 }
 
-std::string format_metres(double m) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f m", m);
-  return text;
-}
-
 // Solvable, and crossable without the dancers letting go: a plan exists and the connection
 // bound (the least widest reach of any path) is within kConnectedReach. The plan, else nothing
 // with the reason in `why`.
@@ -581,8 +575,9 @@ std::optional<Plan> solve(const Piles& piles, const Limits& limits, const Config
   if (bound.status == PlanStatus::kFound && bound.reach <= kConnectedReach) return plan;
   if (why)
     *why = bound.status == PlanStatus::kFound
-               ? "every path makes the tail dancer reach " + format_metres(bound.reach) +
-                     " for the head dancer's waist (at most " + format_metres(kConnectedReach) + ")"
+               ? "every path makes the tail dancer reach " + format_text("%.2f m", bound.reach) +
+                     " for the head dancer's waist (at most " +
+                     format_text("%.2f m", kConnectedReach) + ")"
                : "the connection bound gave up";
   return std::nullopt;
 }

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "planner/text.h"
 
 namespace liondance::planner {
 
@@ -43,12 +44,6 @@ const char* condition_name(Condition c) {
 }
 
 namespace {
-
-std::string fmt(const char* format, double a, double b = 0.0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, format, a, b);
-  return buf;
-}
 
 const char* dancer_name(int dancer) {
   return dancer == 0 ? "head dancer" : "tail dancer";
@@ -93,7 +88,7 @@ std::vector<Violation> check_configuration(const Piles& piles, const Limits& lim
       if (!(ahead > 0.0)) {
         out.push_back({Condition::kTailBehind,
                        std::string(leg_name(b)) + " foot is not behind " + leg_name(a) +
-                           fmt(" (%.3f m ahead of it along the facing)", -ahead)});
+                           format_text(" (%.3f m ahead of it along the facing)", -ahead)});
       }
     }
   }
@@ -103,27 +98,27 @@ std::vector<Violation> check_configuration(const Piles& piles, const Limits& lim
     Vec2 v = s.p[l] - s.p[r];
     double spread2 = dot(v, v), spread = std::sqrt(spread2);
     if (spread2 < limits.min_spread * limits.min_spread)
-      out.push_back({Condition::kFeet,
-                     std::string(dancer_name(dancer)) +
-                         fmt("'s feet %.3f m apart (min_spread %.3g)", spread, limits.min_spread)});
+      out.push_back({Condition::kFeet, std::string(dancer_name(dancer)) +
+                                           format_text("'s feet %.3f m apart (min_spread %.3g)",
+                                                       spread, limits.min_spread)});
     if (spread2 > limits.max_spread * limits.max_spread)
-      out.push_back({Condition::kFeet,
-                     std::string(dancer_name(dancer)) +
-                         fmt("'s feet %.3f m apart (max_spread %.3g)", spread, limits.max_spread)});
+      out.push_back({Condition::kFeet, std::string(dancer_name(dancer)) +
+                                           format_text("'s feet %.3f m apart (max_spread %.3g)",
+                                                       spread, limits.max_spread)});
     double gap = std::abs(s.z[l] - s.z[r]);
     if (gap > limits.max_height_gap)
-      out.push_back(
-          {Condition::kFeet, std::string(dancer_name(dancer)) +
-                                 fmt("'s feet differ by %.3f m in height (max_height_gap %.3g)",
+      out.push_back({Condition::kFeet,
+                     std::string(dancer_name(dancer)) +
+                         format_text("'s feet differ by %.3f m in height (max_height_gap %.3g)",
                                      gap, limits.max_height_gap)});
   }
 
   if (!(s.separation2 >= limits.min_separation * limits.min_separation))
-    out.push_back({Condition::kSeparation, fmt("dancers %.3f m apart (min_separation %.3g)",
-                                               s.separation, limits.min_separation)});
+    out.push_back({Condition::kSeparation, format_text("dancers %.3f m apart (min_separation %.3g)",
+                                                       s.separation, limits.min_separation)});
   if (s.separation2 > limits.max_separation * limits.max_separation)
-    out.push_back({Condition::kSeparation, fmt("dancers %.3f m apart (max_separation %.3g)",
-                                               s.separation, limits.max_separation)});
+    out.push_back({Condition::kSeparation, format_text("dancers %.3f m apart (max_separation %.3g)",
+                                                       s.separation, limits.max_separation)});
 
   for (int dancer = 0; dancer < 2; ++dancer) {
     int l = 2 * dancer, r = l + 1;
@@ -157,14 +152,14 @@ std::vector<Violation> check_transition(const Piles& piles, const Limits& limits
     double dz = b.height - a.height;
     std::string who = std::string(leg_name(leg)) + " leg ";
     if (reach > limits.max_step)
-      out.push_back(
-          {Condition::kStep, who + fmt("steps %.3f m (max_step %.3g)", reach, limits.max_step)});
+      out.push_back({Condition::kStep,
+                     who + format_text("steps %.3f m (max_step %.3g)", reach, limits.max_step)});
     if (dz > limits.max_step_up)
-      out.push_back({Condition::kStep,
-                     who + fmt("climbs %.3f m (max_step_up %.3g)", dz, limits.max_step_up)});
+      out.push_back({Condition::kStep, who + format_text("climbs %.3f m (max_step_up %.3g)", dz,
+                                                         limits.max_step_up)});
     if (-dz > limits.max_step_down)
-      out.push_back({Condition::kStep,
-                     who + fmt("drops %.3f m (max_step_down %.3g)", -dz, limits.max_step_down)});
+      out.push_back({Condition::kStep, who + format_text("drops %.3f m (max_step_down %.3g)", -dz,
+                                                         limits.max_step_down)});
   }
   for (Violation& v : check_configuration(piles, limits, to))
     out.push_back(std::move(v));

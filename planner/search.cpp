@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 
 #include "planner/legality.h"
+#include "planner/text.h"
 
 namespace liondance::planner {
 
@@ -52,12 +52,6 @@ std::vector<Footstep> Plan::footsteps() const {
 namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
-
-std::string format(const char* f, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, a);
-  return buf;
-}
 
 // Open-addressing map from configuration keys to node indices. Cleared by forgetting only
 // the slots a search touched, so small searches stay cheap on a big table.
@@ -387,10 +381,11 @@ std::string Planner::Impl::unreachable_leg(const Configuration& start,
     return std::string("leg ") + std::to_string(leg + 1) + " (" + leg_name(leg) +
            ") can never reach its goal pile " + std::to_string(goal[leg]) + " from pile " +
            std::to_string(start[leg]) + ": no chain of steps within max_step " +
-           format("%.3g m", l.max_step) + ", max_step_up " + format("%.3g m", l.max_step_up) +
-           " and max_step_down " + format("%.3g m", l.max_step_down) +
+           format_text("%.3g m", l.max_step) + ", max_step_up " +
+           format_text("%.3g m", l.max_step_up) + " and max_step_down " +
+           format_text("%.3g m", l.max_step_down) +
            " leads there; the nearest it can get is pile " + std::to_string(nearest) + ", " +
-           format("%.2f m", length(ground[nearest] - ground[goal[leg]])) + " from it";
+           format_text("%.2f m", length(ground[nearest] - ground[goal[leg]])) + " from it";
   }
   return {};
 }

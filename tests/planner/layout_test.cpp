@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "planner/connection_bound.h"
+#include "planner/field.h"
 #include "planner/legality.h"
 #include "planner/search.h"
 
@@ -34,9 +35,8 @@ double nearest_neighbour(const lp::Piles& piles, std::size_t i) {
 // Some legal path keeps the tail dancer's reach of the head dancer's waist within 1.5 m
 // (docs/layouts.md, Always solvable).
 void expect_crossable_connected(const lp::Layout& layout) {
-  const lp::Planner planner(layout.piles, lp::Limits{});
-  const lp::ConnectionBound bound =
-      lp::connection_bound(planner.field(), layout.start, layout.goal);
+  const lp::Field field(layout.piles, lp::Limits{});
+  const lp::ConnectionBound bound = lp::connection_bound(field, layout.start, layout.goal);
   ASSERT_EQ(bound.status, lp::PlanStatus::kFound);
   EXPECT_LE(bound.reach, 1.5);
 }
