@@ -2,7 +2,8 @@
 // paper's size), 500, 2,000 and 10,000 piles crossed from one end to the other; and the default
 // algorithm with the connection term on, as shot files plan (`connected`, up to 2,000 piles);
 // and the connection bound on the same fields (`connection_bound`, which `liondance plan` runs
-// after every plan).
+// after every plan); and generating such a field, checked solvable and crossable connected
+// (`generate_layout`, seed 1, as `liondance piles` does).
 //
 //   build/bin/planner_bench --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 
@@ -76,6 +77,16 @@ void bound(benchmark::State& state) {
   state.counters["reach"] = result.reach;
 }
 
+void generate(benchmark::State& state) {
+  const lp::LayoutOptions options{lp::LayoutKind::kRandom, int(state.range(0)), 1};
+  std::size_t piles = 0;
+  for (auto _ : state) {
+    piles = lp::generate_layout(options).piles.size();
+    benchmark::ClobberMemory();
+  }
+  state.counters["piles"] = double(piles);
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {60, 500, 2000, 10000})
     b->Arg(n);
@@ -99,5 +110,7 @@ BENCHMARK(bound)
     ->Arg(500)
     ->Arg(2000)
     ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK(generate)->Name("generate_layout")->Apply(sizes);
 
 BENCHMARK_MAIN();

@@ -13,8 +13,13 @@ namespace liondance::planner {
 // Dijkstra with max in place of +: a configuration's label is the least widest reach of any
 // path to it found so far. Labels only grow along a path, so the first time the goal leaves
 // the queue its label is optimal. Ties leave in key order, so the path is deterministic.
+// With `enough`, labels are max(reach, enough), still a bottleneck measure; the configurations
+// within it tie, and among them the one whose legs are nearest their goal piles leaves first,
+// so a path within `enough` is found without labelling every configuration within it. The
+// first label above `enough` to leave the queue answers no.
 ConnectionBound connection_bound(const Field& field, const Configuration& start,
-                                 const Configuration& goal, std::size_t max_expansions) {
+                                 const Configuration& goal, std::size_t max_expansions,
+                                 double enough) {
   const Piles& piles = field.piles();
   const Limits& limits = field.limits();
   ConnectionBound out;
@@ -26,29 +31,44 @@ ConnectionBound connection_bound(const Field& field, const Configuration& start,
     bool closed;
   };
   std::unordered_map<std::uint64_t, Label> labels;
-  using Entry = std::tuple<double, std::uint64_t>;
+  using Entry = std::tuple<double, double, std::uint64_t>;  // label, distance to goal, key
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  // The legs' ground distance to their goal piles, where the label is `enough` (0 elsewhere:
+  // plain key order).
+  auto to_goal = [&](const Configuration& q, double label) {
+    if (label > enough) return 0.0;
+    double d = 0.0;
+    for (int leg = 0; leg < kLegCount; ++leg)
+      d += length(piles[q[leg]].ground() - piles[goal[leg]].ground());
+    return d;
+  };
   const std::uint64_t start_key = start.key(), goal_key = goal.key();
-  const double start_reach = connection_reach(piles, start);
+  const double start_reach = std::max(enough, connection_reach(piles, start));
   labels[start_key] = {start_reach, start_key, false};
-  open.emplace(start_reach, start_key);
+  open.emplace(start_reach, to_goal(start, start_reach), start_key);
 
   while (!open.empty()) {
-    const auto [reach, key] = open.top();
+    const auto [reach, unused, key] = open.top();
     open.pop();
     Label& label = labels[key];
     // A node's best entry leaves the queue before any worse one, so closed covers stale ones.
     if (label.closed) continue;
     label.closed = true;
+    if (enough > 0.0 && reach > enough) {
+      // Every configuration within `enough` is labelled and the goal is not among them.
+      out.reach = reach;
+      return out;
+    }
     if (key == goal_key) {
       out.status = PlanStatus::kFound;
-      out.reach = reach;
       for (std::uint64_t k = key;; k = labels[k].parent) {
         out.path.push_back(Configuration::from_key(k));
         if (k == start_key) break;
       }
       std::reverse(out.path.begin(), out.path.end());
-      out.widest = out.path[widest_reach(piles, out.path).index];
+      const WidestReach widest = widest_reach(piles, out.path);
+      out.reach = widest.reach;
+      out.widest = out.path[widest.index];
       return out;
     }
     if (++out.expanded > max_expansions) {
@@ -68,7 +88,7 @@ ConnectionBound connection_bound(const Field& field, const Configuration& start,
           if (it->second.closed || r >= it->second.reach) continue;
           it->second = {r, key, false};
         }
-        open.emplace(r, next_key);
+        open.emplace(r, to_goal(next, r), next_key);
       }
   }
   return out;

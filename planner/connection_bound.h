@@ -23,8 +23,13 @@ struct ConnectionBound {
   std::size_t expanded = 0;
 };
 
+// With `enough` > 0 the question is only whether some path stays within it (the layout
+// generator's): kFound with such a path, not always the least wide, and `reach` its widest;
+// kNoPath when none does, with `reach` a lower bound on the least widest reach (above
+// `enough`). The search runs towards the goal among the configurations within `enough`.
 ConnectionBound connection_bound(const Field& field, const Configuration& start,
-                                 const Configuration& goal, std::size_t max_expansions = 5'000'000);
+                                 const Configuration& goal, std::size_t max_expansions = 5'000'000,
+                                 double enough = 0.0);
 
 // The widest reach along a sequence of configurations and the index where it is (0 when empty).
 struct WidestReach {

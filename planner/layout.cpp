@@ -571,13 +571,15 @@ std::optional<Plan> solve(const Piles& piles, const Limits& limits, const Config
     if (why) *why = "no plan from start to goal (" + std::string(status_name(plan.status)) + ")";
     return std::nullopt;
   }
-  const ConnectionBound bound = connection_bound(planner.field(), start, goal, kMaxExpansions);
-  if (bound.status == PlanStatus::kFound && bound.reach <= kConnectedReach) return plan;
+  const ConnectionBound bound =
+      connection_bound(planner.field(), start, goal, kMaxExpansions, kConnectedReach);
+  if (bound.status == PlanStatus::kFound) return plan;
   if (why)
-    *why = bound.status == PlanStatus::kFound
-               ? "every path makes the tail dancer reach " + format_text("%.2f m", bound.reach) +
-                     " for the head dancer's waist (at most " +
-                     format_text("%.2f m", kConnectedReach) + ")"
+    *why = bound.status == PlanStatus::kNoPath
+               ? "every path makes the tail dancer reach more than " +
+                     format_text("%.2f m", kConnectedReach) +
+                     " for the head dancer's waist (at least " +
+                     format_text("%.2f m", bound.reach) + ")"
                : "the connection bound gave up";
   return std::nullopt;
 }

@@ -488,7 +488,8 @@ TEST(Search, AvoidedStepsAreNeverTaken) {
 }
 
 // The connection bound (planner/connection_bound.h) against brute force: the least widest reach
-// of any legal path, a path that attains it, and no plan of the search ever narrower.
+// of any legal path, a path that attains it, no plan of the search ever narrower, and the
+// yes-or-no answer with `enough` on either side of it.
 TEST(ConnectionBound, MatchesBruteForceOnRandomFields) {
   const lp::Limits limits;
   std::mt19937_64 rng(20261220);
@@ -509,6 +510,8 @@ TEST(ConnectionBound, MatchesBruteForceOnRandomFields) {
       ++no_path;
       EXPECT_EQ(bound.status, lp::PlanStatus::kNoPath);
       EXPECT_TRUE(bound.path.empty());
+      EXPECT_EQ(lp::connection_bound(field, start, goal, 5'000'000, 10.0).status,
+                lp::PlanStatus::kNoPath);
       continue;
     }
     ++found;
@@ -524,6 +527,28 @@ TEST(ConnectionBound, MatchesBruteForceOnRandomFields) {
     EXPECT_NEAR(widest, bound.reach, 1e-12);
     EXPECT_NEAR(lp::connection_reach(in.piles, bound.widest), bound.reach, 1e-12);
     EXPECT_NEAR(lp::widest_reach(in.piles, bound.path).reach, bound.reach, 1e-12);
+    // Asked only whether a path stays within `enough` (the layout generator): yes from the
+    // bound up, with a legal path no wider than `enough`; no just below it, with a lower bound
+    // between `enough` and the bound.
+    for (double enough : {expected + 1e-9, expected + 0.3}) {
+      const lp::ConnectionBound within =
+          lp::connection_bound(field, start, goal, 5'000'000, enough);
+      ASSERT_EQ(within.status, lp::PlanStatus::kFound);
+      as_plan.configurations = within.path;
+      check_plan(in.p, limits, {}, as_plan, start, goal);
+      EXPECT_LE(within.reach, enough);
+      EXPECT_GE(within.reach, expected - 1e-12);
+      EXPECT_EQ(lp::widest_reach(in.piles, within.path).reach, within.reach);
+    }
+    if (expected > 1e-3) {
+      const double enough = expected - 1e-9;
+      const lp::ConnectionBound short_of =
+          lp::connection_bound(field, start, goal, 5'000'000, enough);
+      EXPECT_EQ(short_of.status, lp::PlanStatus::kNoPath);
+      EXPECT_TRUE(short_of.path.empty());
+      EXPECT_GT(short_of.reach, enough);
+      EXPECT_LE(short_of.reach, expected + 1e-12);
+    }
     // The cheapest plan (connection term on) is never narrower; often it is wider.
     lp::CostWeights weights;
     weights.connection = lp::CostWeights::kShotConnection;
