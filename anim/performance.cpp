@@ -71,6 +71,9 @@ constexpr double kGripBack = 0.75;
 constexpr double kHandClear = 0.004;       // hand targets kept this far clear of the other body
 constexpr double kClearanceSearch = 0.04;  // tail posture search: body distance kept
 constexpr int kSearchPasses = 2;
+// A key whose best candidate leaves the tail dancer's hands this far short of the waist (at
+// any moment scored) tries a wider grid of candidates.
+constexpr double kWideSearchGap = 0.001;
 
 Vec3 flat(Vec3 v) {
   return {v.x, v.y, 0.0};
@@ -1107,11 +1110,14 @@ void Performance::build_keys() {
   // the contact of the two bodies (the dancers coordinate: a head dancer below its partner
   // stands taller, one above it sits lower), scored against the tail dancer's keys of the
   // first pass. Bodies that touch (hands and forearms excepted) are hard, like joint limits.
+  double scored_gap = 0.0;  // the widest grip gap of the last score
   auto score = [&](std::size_t i, int d) {
     double cost = 0.0;
+    scored_gap = 0.0;
     const bool both = d == kTailDancer || both_sides;
     for (double t : moments(i)) {
       const DancerPoses p = evaluate(t, both);
+      scored_gap = std::max(scored_gap, p.grip_gap);
       cost += 1e6 * (p.unreached_by[d] + double(check_limits(p.pose[d]).size()));
       for (int side = 0; side < 2; ++side)
         cost += kHeelWeight[d] *
@@ -1169,21 +1175,32 @@ void Performance::build_keys() {
     // moment the tail dancer's head touched the head dancer's chest there (14.5 mm deep).
     const double tk = skeletons_[kTailDancer].scale();
     for (std::size_t i = 0; i < n; ++i) {
-      double best = kInf;
+      double best = kInf, best_gap = 0.0;
       KeyPosture chosen = keys_[i][kTailDancer];
+      auto tail_try = [&](double bend, double shift, double dip) {
+        keys_[i][kTailDancer] = trunk(i, kTailDancer, bend, shift * tk, dip * tk);
+        const double pref = bend - 40.0 * kDegree;
+        const double cost =
+            score(i, kTailDancer) + 0.5 * pref * pref + 2.0 * shift * shift + 4.0 * dip * dip;
+        if (cost < best) {
+          best = cost;
+          best_gap = scored_gap;
+          chosen = keys_[i][kTailDancer];
+        }
+      };
       for (int b = 0; b <= 3; ++b)
         for (double shift : {0.0, -0.1, -0.2, 0.1, 0.2, 0.3})
-          for (double dip : {0.0, 0.05, 0.1, -0.05}) {
-            const double bend = (20.0 + 20.0 * b) * kDegree;
-            keys_[i][kTailDancer] = trunk(i, kTailDancer, bend, shift * tk, dip * tk);
-            const double pref = bend - 40.0 * kDegree;
-            const double cost =
-                score(i, kTailDancer) + 0.5 * pref * pref + 2.0 * shift * shift + 4.0 * dip * dip;
-            if (cost < best) {
-              best = cost;
-              chosen = keys_[i][kTailDancer];
+          for (double dip : {0.0, 0.05, 0.1, -0.05})
+            tail_try((20.0 + 20.0 * b) * kDegree, shift, dip);
+      // Where the hands still stop short of the waist: leaning further ahead, sitting lower or
+      // standing taller (the grid above is not tried again).
+      if (best_gap > kWideSearchGap)
+        for (int b = 0; b <= 3; ++b)
+          for (double shift : {0.0, 0.1, 0.2, 0.3, 0.4, 0.5})
+            for (double dip : {0.0, 0.05, 0.1, 0.15, 0.2, -0.05, -0.1}) {
+              const bool tried = shift < 0.35 && dip > -0.07 && dip < 0.12;
+              if (!tried) tail_try((20.0 + 20.0 * b) * kDegree, shift, dip);
             }
-          }
       keys_[i][kTailDancer] = chosen;
     }
   }

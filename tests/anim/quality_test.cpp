@@ -66,8 +66,10 @@ TEST(Quality, AllBarsOnGeneratedLayouts) {
 // The tail dancer's hands reach the head dancer's waist (grip gap 0) wherever the grip is
 // reachable with this skeleton, the head dancer's key helping (docs/anim.md, "Coordination"): a
 // straight lion up to 1.3 m between the feet midpoints with the head dancer up to 0.3 m higher
-// or lower (measured: to 1.5 m within 4 mm; 1.15 m, 1.05 m with the head dancer lower, before
-// the trunk could come level). Beyond, the gap grows (over 0.2 m at 1.8 m).
+// or lower (1.15 m, 1.05 m with the head dancer lower, before the trunk could come level), and
+// to 1.7 m within 15 mm, leaning further where the hands stop short (measured: 11 mm at most;
+// 1.5 m within 4 mm before the tail dancer's wider key grid). Beyond, the gap grows (over 0.2 m
+// at 2 m).
 TEST(Quality, GripReachesTheWaist) {
   for (double dz : {-0.3, -0.15, 0.0, 0.15, 0.3})
     for (double s = 0.6; s <= 1.3 + 1e-9; s += 0.05) {
@@ -83,9 +85,20 @@ TEST(Quality, GripReachesTheWaist) {
       EXPECT_EQ(r.ik_failures, 0) << "separation " << s << " height " << dz;
       EXPECT_GE(r.min_body_distance_m, 0.0) << "separation " << s << " height " << dz;
     }
+  for (double dz : {-0.3, 0.0, 0.3})
+    for (double s = 1.4; s <= 1.7 + 1e-9; s += 0.1) {
+      const planner::Piles piles{{0.5 * s, 0.25, 1.5 + dz},
+                                 {0.5 * s, -0.25, 1.5 + dz},
+                                 {-0.5 * s, 0.25, 1.5},
+                                 {-0.5 * s, -0.25, 1.5}};
+      const QualityReport r = measure_quality(Performance(piles, {{{0, 1, 2, 3}}}));
+      EXPECT_LE(r.max_grip_gap_mm, 15.0) << "separation " << s << " height " << dz;
+      EXPECT_EQ(r.limit_violations + r.ik_failures, 0) << "separation " << s << " height " << dz;
+      EXPECT_GE(r.min_body_distance_m, 0.0) << "separation " << s << " height " << dz;
+    }
   // Beyond the reach the gap is reported.
   const planner::Piles far{
-      {0.9, 0.25, 1.5}, {0.9, -0.25, 1.5}, {-0.9, 0.25, 1.5}, {-0.9, -0.25, 1.5}};
+      {1.0, 0.25, 1.5}, {1.0, -0.25, 1.5}, {-1.0, 0.25, 1.5}, {-1.0, -0.25, 1.5}};
   const QualityReport apart = measure_quality(Performance(far, {{{0, 1, 2, 3}}}));
   EXPECT_GT(apart.max_grip_gap_mm, 150.0);
   EXPECT_DOUBLE_EQ(apart.grip_off_fraction, 1.0) << "hands off in every sample";
@@ -93,8 +106,10 @@ TEST(Quality, GripReachesTheWaist) {
 
 // What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
 // every bar, no pop, and the hands on the waist far more often than on the paper's plans (about
-// 9 % of the samples off the waist there; docs/anim.md, "Status"). Measured: 0.6 % over the 24
-// plans, at most 6.3 % in one, at most 1.5 % per kind (0.9, 6.2 and 2.4 % before the tail
+// 6 % of the samples off the waist there; docs/anim.md, "Status"). Measured: 0.13 % over the 24
+// plans, at most 1.8 % in one, at most 0.29 % per kind (0.32, 3.9 and 0.64 % before the tail
+// dancer's wider key grid where the hands stop short; 0.6, 6.3 and 1.5 % before the generated
+// fields were crossable connected; 0.9, 6.2 and 2.4 % before the tail
 // dancer's heel raise cost a tenth and the knee's twist guard took Newton steps; 1.2, 8.4 and
 // 3.5 % before the tail dancer's taller key candidate; 2.9, 8.4 and 5.4 % without the
 // rehearsal's grip rounds).
@@ -118,10 +133,10 @@ TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
     EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
     EXPECT_EQ(r.sole_outside_plate, 0) << c.name;
     EXPECT_LE(r.max_joint_jerk, QualityReport::kPopJerk) << c.name;
-    EXPECT_LE(r.grip_off_fraction, 0.07) << c.name;
+    EXPECT_LE(r.grip_off_fraction, 0.03) << c.name;
     off += r.grip_off_fraction / 6.0;
   }
-  EXPECT_LE(off, 0.02) << "mean share of samples with the hands off the waist";
+  EXPECT_LE(off, 0.005) << "mean share of samples with the hands off the waist";
 }
 
 INSTANTIATE_TEST_SUITE_P(
