@@ -1110,14 +1110,16 @@ void Performance::build_keys() {
   // the contact of the two bodies (the dancers coordinate: a head dancer below its partner
   // stands taller, one above it sits lower), scored against the tail dancer's keys of the
   // first pass. Bodies that touch (hands and forearms excepted) are hard, like joint limits.
-  double scored_gap = 0.0;  // the widest grip gap of the last score
-  auto score = [&](std::size_t i, int d) {
+  struct Scored {
     double cost = 0.0;
-    scored_gap = 0.0;
+    double gap = 0.0;  // the widest grip gap over the moments
+  };
+  auto score = [&](std::size_t i, int d) {
+    double cost = 0.0, widest_gap = 0.0;
     const bool both = d == kTailDancer || both_sides;
     for (double t : moments(i)) {
       const DancerPoses p = evaluate(t, both);
-      scored_gap = std::max(scored_gap, p.grip_gap);
+      widest_gap = std::max(widest_gap, p.grip_gap);
       cost += 1e6 * (p.unreached_by[d] + double(check_limits(p.pose[d]).size()));
       for (int side = 0; side < 2; ++side)
         cost += kHeelWeight[d] *
@@ -1139,7 +1141,7 @@ void Performance::build_keys() {
         }
       }
     }
-    return cost;
+    return Scored{cost, widest_gap};
   };
 
   // Provisional keys (the plain rules) so that pose_at works during the search.
@@ -1160,7 +1162,7 @@ void Performance::build_keys() {
       for (double dip : {0.0, -0.04, 0.04, -0.08, 0.08})
         for (double shift : {0.0, -0.06, 0.06, -0.12, 0.12, -0.2}) {
           keys_[i][kHeadDancer] = trunk(i, kHeadDancer, 0.0, shift * hk, dip * hk);
-          const double cost = score(i, kHeadDancer) + 10.0 * (dip * dip + shift * shift);
+          const double cost = score(i, kHeadDancer).cost + 10.0 * (dip * dip + shift * shift);
           if (cost < best) {
             best = cost;
             chosen = keys_[i][kHeadDancer];
@@ -1180,27 +1182,31 @@ void Performance::build_keys() {
       auto tail_try = [&](double bend, double shift, double dip) {
         keys_[i][kTailDancer] = trunk(i, kTailDancer, bend, shift * tk, dip * tk);
         const double pref = bend - 40.0 * kDegree;
-        const double cost =
-            score(i, kTailDancer) + 0.5 * pref * pref + 2.0 * shift * shift + 4.0 * dip * dip;
+        const Scored scored = score(i, kTailDancer);
+        const double cost = scored.cost + 0.5 * pref * pref + 2.0 * shift * shift + 4.0 * dip * dip;
         if (cost < best) {
           best = cost;
-          best_gap = scored_gap;
+          best_gap = scored.gap;
           chosen = keys_[i][kTailDancer];
         }
       };
+      constexpr double kShifts[] = {0.0, -0.1, -0.2, 0.1, 0.2, 0.3};
+      constexpr double kDips[] = {0.0, 0.05, 0.1, -0.05};
       for (int b = 0; b <= 3; ++b)
-        for (double shift : {0.0, -0.1, -0.2, 0.1, 0.2, 0.3})
-          for (double dip : {0.0, 0.05, 0.1, -0.05})
+        for (double shift : kShifts)
+          for (double dip : kDips)
             tail_try((20.0 + 20.0 * b) * kDegree, shift, dip);
       // Where the hands still stop short of the waist: leaning further ahead, sitting lower or
       // standing taller (the grid above is not tried again).
+      auto in = [](const auto& list, double v) {
+        return std::find(std::begin(list), std::end(list), v) != std::end(list);
+      };
       if (best_gap > kWideSearchGap)
         for (int b = 0; b <= 3; ++b)
           for (double shift : {0.0, 0.1, 0.2, 0.3, 0.4, 0.5})
-            for (double dip : {0.0, 0.05, 0.1, 0.15, 0.2, -0.05, -0.1}) {
-              const bool tried = shift < 0.35 && dip > -0.07 && dip < 0.12;
-              if (!tried) tail_try((20.0 + 20.0 * b) * kDegree, shift, dip);
-            }
+            for (double dip : {0.0, 0.05, 0.1, 0.15, 0.2, -0.05, -0.1})
+              if (!in(kShifts, shift) || !in(kDips, dip))
+                tail_try((20.0 + 20.0 * b) * kDegree, shift, dip);
       keys_[i][kTailDancer] = chosen;
     }
   }
