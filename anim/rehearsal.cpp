@@ -132,13 +132,26 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
   now = kept;
   while (r.off_waist_samples > 0 && r.grip_rounds < options.grip_rounds) {
     const std::size_t before = avoid.size();
-    for (const StepFaults& f : now.faults.empty() ? now.off_waist : now.faults) {
+    const std::vector<StepFaults>& handed = now.faults.empty() ? now.off_waist : now.faults;
+    for (const StepFaults& f : handed) {
       const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
       if (std::find(avoid.begin(), avoid.end(), s) == avoid.end()) avoid.push_back(s);
     }
     if (avoid.size() == before) break;
     ++r.grip_rounds;
     planner::Plan plan = planner.plan(start, goal, search, avoid);
+    if (plan.status != planner::PlanStatus::kFound) {
+      // No way across round all of them: round the one with the most samples alone.
+      const StepFaults* worst = nullptr;
+      for (const StepFaults& f : handed) {
+        const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
+        if (std::find(avoid.begin(), avoid.begin() + before, s) != avoid.begin() + before) continue;
+        if (!worst || f.samples > worst->samples) worst = &f;
+      }
+      avoid.resize(before);
+      avoid.push_back({latest.configurations[worst->step], latest.configurations[worst->step + 1]});
+      plan = planner.plan(start, goal, search, avoid);
+    }
     if (plan.status != planner::PlanStatus::kFound) break;
     latest = std::move(plan);
     const Performance replanned(piles, latest.configurations, rhythm);

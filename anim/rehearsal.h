@@ -58,7 +58,8 @@ std::vector<StepFaults> rehearsal_faults(const planner::Piles& piles,
 // and when even that fails, that step is unavoidable. Stops when a plan performs cleanly, when
 // no avoidable faulty step is left, or after max_rounds. Then, from a clean plan, up to
 // grip_rounds more: the steps with the hands off the waist (of a faulty replan, its faulty
-// steps) join, until no plan is found or no new step is left. Deterministic.
+// steps) join; when that finds no path, only the one with the most samples joins; until even
+// that finds none or no new step is left. Deterministic.
 Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& start,
                    const planner::Configuration& goal, const planner::SearchOptions& search,
                    const Rhythm& rhythm, const RehearsalOptions& options = {});

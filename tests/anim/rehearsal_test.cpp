@@ -144,6 +144,31 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   expect_search_rebuilds(r);
 }
 
+// Competition seed 12, a shot file's costs: the head dancer crosses half a metre below its
+// partner, and no way across goes round every step with the hands off the waist. The grip
+// round then goes round the step with the most of them alone, and the rounds go on (measured:
+// 4 rounds, 208 -> 159 samples off the waist, every plan clean; before, the rehearsal stopped
+// at the first round and kept the 208).
+TEST(Rehearsal, GripRoundsGoRoundTheWorstStepWhenNoPathAvoidsThemAll) {
+  const Rehearsed clean =
+      rehearsed_for_shot(planner::LayoutKind::kCompetition, 12, without_grip_rounds());
+  ASSERT_EQ(clean.own.status, planner::PlanStatus::kFound);
+  ASSERT_EQ(clean.rehearsal.faulty_samples, 0);
+  ASSERT_GT(clean.rehearsal.off_waist_samples, 0);
+  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kCompetition, 12);
+  EXPECT_EQ(r.rehearsal.grip_rounds, RehearsalOptions{}.grip_rounds);
+  EXPECT_EQ(r.rehearsal.faulty_samples, 0);
+  EXPECT_LT(r.rehearsal.off_waist_samples, clean.rehearsal.off_waist_samples);
+  const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
+  EXPECT_NE(plan, clean.rehearsal.plan.configurations);
+  EXPECT_EQ(plan.front(), r.layout.start);
+  EXPECT_EQ(plan.back(), r.layout.goal);
+  EXPECT_TRUE(rehearsal_faults(r.layout.piles, plan, {}, 96.0).empty());
+  const QualityReport kept = measure_quality(Performance(r.layout.piles, plan));
+  EXPECT_NEAR(r.rehearsal.off_waist_samples, samples_off_the_waist(kept), 1);
+  expect_search_rebuilds(r);
+}
+
 // No grip rounds asked for: the clean plan is kept, hands off the waist or not.
 TEST(Rehearsal, NoGripRoundsKeepTheCleanPlan) {
   const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 11, without_grip_rounds());
