@@ -207,9 +207,9 @@ double soft_excess(double x, DofRange inside, double w) {
 // docs/anim.md, "Pelvis constraint"): every leg's hip-ankle distance inside [n_k, kLegFar] x
 // leg length L, by moving the pelvis up or down. For leg k with hip offset o_k (in the world,
 // from the pelvis rotation), flat-foot ankle target A_k, horizontal hip-ankle distance r_k and
-// swing relax rho_k (0 when planted):
+// swing relax rho_k (0 when planted) and its swing's drop d_k (Swing::drop):
 //   z_far_k  = A_k.z - o_k.z + sqrt((kLegFar L)^2 - r_k^2)
-//   z_near_k = smax(A_k.z - o_k.z + sqrt((n_k L)^2 - r_k^2), A_k.z - o_k.z + kSwingDrop rho_k L)
+//   z_near_k = smax(A_k.z - o_k.z + sqrt((n_k L)^2 - r_k^2), A_k.z - o_k.z + d_k rho_k L)
 //   n_k = kLegNear + (kLegNearSwing - kLegNear) rho_k      (0 under a root when r_k is larger)
 //   z = smin(smax(z, smax_k z_near_k), smin_k z_far_k)   (C1 smooth min / max, width kLegSoft)
 // so reach wins over the bent leg's comfort where both cannot hold. A hip horizontally beyond
@@ -217,13 +217,22 @@ double soft_excess(double x, DofRange inside, double w) {
 // conflict the pelvis moves horizontally away from the near-bound ankle (two rounds).
 constexpr double kLegFar = 0.97;
 constexpr double kLegNear = 0.52;
-constexpr double kLegNearSwing = 0.68;  // a swinging leg, blended in by the swing's relax
-constexpr double kSwingDrop = 0.50;     // a swinging foot at least this x L under its hip
-constexpr double kLegSoft = 0.03;       // metres
+// A swinging leg, blended in by the swing's relax. With 0.68 (and drops of 0.5 on every swing)
+// the stepping tail dancer's pelvis stood up to 9 cm above its key mid-step, pulling its hands
+// off the waist (docs/anim.md, "Pelvis constraint").
+constexpr double kLegNearSwing = 0.60;
+// A swinging foot at least this x L under its hip; more on a step down or over another pile,
+// where the foot stays high while the pelvis sinks: with kSwingDrop there, the hip folded to
+// 120 degrees and twisted 11 degrees past its range (random seed 1, paper's cost).
+constexpr double kSwingDrop = 0.40;
+constexpr double kSwingDropHigh = 0.50;
+constexpr double kStepDown = 0.10;  // metres down that make a step a step down
+constexpr double kLegSoft = 0.03;   // metres
 // Returns the height the pelvis may still sink to (a crouch): min(z_near, z_far - w) - w, so that
 // smax(z, it) = z where the constraint left the pelvis.
 double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sole,
-                        const std::array<double, 2>& yaw, const std::array<double, 2>& relax) {
+                        const std::array<double, 2>& yaw, const std::array<double, 2>& relax,
+                        const std::array<double, 2>& drop) {
   const Quat rp = pelvis_rotation(k);
   const double far = kLegFar * s.leg();
   std::array<Vec3, 2> ankle, hip;
@@ -248,7 +257,7 @@ double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3,
       zf[side] = base + std::sqrt(std::max(far * far - r * r, 0.0));
       const double near = (kLegNear + (kLegNearSwing - kLegNear) * relax[side]) * s.leg();
       zn[side] = smooth_max(base + std::sqrt(std::max(near * near - r * r, 0.0)),
-                            base + kSwingDrop * relax[side] * s.leg(), kLegSoft);
+                            base + drop[side] * relax[side] * s.leg(), kLegSoft);
     }
     z_far = smooth_min(zf[0], zf[1], kLegSoft);
     z_near = smooth_max(zn[0], zn[1], kLegSoft);
@@ -888,7 +897,7 @@ std::vector<double> Performance::choose_foot_yaws() {
           sole[f] = q.sole;
           yaw[f] = q.yaw;
         }
-        constrain_pelvis(s, k, sole, yaw, {0.0, 0.0});
+        constrain_pelvis(s, k, sole, yaw, {0.0, 0.0}, {0.0, 0.0});
         cost += leg_cost(s, k, side, sole[side], yaw[side]);
       }
       if (cost < best) {
@@ -907,7 +916,9 @@ std::vector<double> Performance::choose_foot_yaws() {
 // interval: 1 per DOF-sample of that dancer out of range + the leg's squared excess beyond 80%
 // of its half ranges + kYawPreference delta^2; the swings are rebuilt after each change.
 namespace {
-constexpr double kRefineRate = 48.0;
+// The quality report's and the rehearsal's rate: at 48 Hz an ankle 0.005 degrees past its
+// range in one 96 Hz sample went unseen (random seed 2, paper's cost).
+constexpr double kRefineRate = 96.0;
 constexpr double kRefineMargin = 0.3;
 }  // namespace
 
@@ -995,6 +1006,8 @@ void Performance::build_swings() {
       h_first = std::min(h_first, std::clamp((m - root) / ab2, 0.0, 1.0));
       h_last = std::max(h_last, std::clamp((m + root) / ab2, 0.0, 1.0));
     }
+    w.drop = w.corridor.empty() && w.sole_to.z >= w.sole_from.z - kStepDown ? kSwingDrop
+                                                                            : kSwingDropHigh;
     w.apex = (w.corridor.empty() ? w.highest + kOwnLift : w.highest + kClearance) +
              kLiftExtra * rhythm_.exaggeration;
     // The sole is up at the apex before it reaches the first corridor plate and stays there
@@ -1315,6 +1328,12 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
   for (int leg = 0; leg < 4; ++leg)
     out.feet[leg] = foot_at(leg, t);
   const double beats = t / rhythm_.seconds_per_beat();
+  auto drops = [&](int first_leg) {
+    std::array<double, 2> d{};
+    for (int side = 0; side < 2; ++side)
+      if (const int w = out.feet[first_leg + side].swing; w >= 0) d[side] = swings_[w].drop;
+    return d;
+  };
 
   // Head dancer: trunk, feet on their targets, hands on the lion head's handles.
   const Skeleton& hs = skeletons_[kHeadDancer];
@@ -1325,7 +1344,7 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
     ht.foot_yaw[side] = out.feet[side].yaw;
     ht.relax[side] = out.feet[side].relax;
   }
-  constrain_pelvis(hs, hk, ht.sole, ht.foot_yaw, ht.relax);
+  constrain_pelvis(hs, hk, ht.sole, ht.foot_yaw, ht.relax, drops(0));
   guard_hips(hs, hk, ht.sole, ht.foot_yaw);
   const Transform prop = lion_head(hs, hk, beats, rhythm_.exaggeration);
   head_arm_targets(hs, hk, prop, ht);
@@ -1344,7 +1363,7 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
     tt.foot_yaw[side] = out.feet[2 + side].yaw;
     tt.relax[side] = out.feet[2 + side].relax;
   }
-  constrain_pelvis(ts, tk, tt.sole, tt.foot_yaw, tt.relax);
+  constrain_pelvis(ts, tk, tt.sole, tt.foot_yaw, tt.relax, drops(2));
   const auto grips = grip_points(hs, ts, out.world[0][kPelvis]);
   fit_tail_trunk(ts, tk, grips);
   guard_hips(ts, tk, tt.sole, tt.foot_yaw);

@@ -57,6 +57,7 @@ struct Swing {
   double rise_end = 0.35;    // swing phase (0 lift, 1 land) when the sole reaches the apex
   double fall_begin = 0.65;  // and when it starts down
   double highest = 0.0;      // highest plate top under the swing corridor (from/to included)
+  double drop = 0.0;         // the sole kept at least this x leg length under the hip (relaxed)
   std::vector<planner::PileIndex> corridor;  // piles other than from/to under the corridor
 };
 

@@ -145,6 +145,36 @@ TEST(Performance, SwingClearsEveryPile) {
   EXPECT_EQ(perf.plants()[end.feet[0].plant].pile, 4u);
 }
 
+// The free foot is kept 0.4 leg lengths under its hip on a level step and 0.5 on a step down,
+// where the foot stays high while the pelvis sinks (docs/anim.md, "Pelvis constraint"), and
+// the pelvis constraint holds that bound through the swing.
+TEST(Performance, ASwingingFootStaysFurtherUnderTheHipOnAStepDown) {
+  auto step_to = [](double height) {
+    Piles piles = stance_piles(0.5);
+    piles.push_back({1.8, 0.25, height});  // 4: where the head-left foot goes
+    return Performance(piles, {{{0, 1, 2, 3}}, {{4, 1, 2, 3}}});
+  };
+  const Performance level = step_to(1.0), down = step_to(0.7);
+  ASSERT_EQ(level.swings().size(), 1u);
+  ASSERT_EQ(down.swings().size(), 1u);
+  EXPECT_DOUBLE_EQ(level.swings()[0].drop, 0.4);
+  EXPECT_DOUBLE_EQ(down.swings()[0].drop, 0.5);
+  for (const Performance* perf : {&level, &down}) {
+    const Swing& w = perf->swings()[0];
+    const double leg = perf->skeleton(kHeadDancer).leg();
+    int swinging = 0;
+    for (double t = w.t_lift; t <= w.t_land; t += 1.0 / 96.0) {
+      const DancerPoses p = perf->pose_at(t);
+      if (p.feet[0].planted) continue;
+      ++swinging;
+      const double under =
+          p.world[kHeadDancer][kLHip].translation.z - p.world[kHeadDancer][kLAnkle].translation.z;
+      EXPECT_GE(under, w.drop * p.feet[0].relax * leg - 1e-3) << "t " << t;
+    }
+    EXPECT_GT(swinging, 10);
+  }
+}
+
 TEST(Performance, PelvisIsLowerForWiderFeetAndStancesAreNamed) {
   const std::vector<Configuration> still{{{0, 1, 2, 3}}};
   const Performance narrow(stance_piles(0.5), still), wide(stance_piles(0.9), still);

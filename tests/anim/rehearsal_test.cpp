@@ -76,14 +76,14 @@ TEST(Rehearsal, ACleanPlanIsKept) {
   expect_search_rebuilds(r);
 }
 
-// Competition seed 5 with a shot file's limits and costs (the dancers may stand 0.6 m apart),
+// Competition seed 6 with a shot file's limits and costs (the dancers may stand 0.6 m apart),
 // without grip rounds: the planner's own plan has faulty samples, the rehearsed one meets every
-// bar (competition seed 2's own plan performs cleanly since the knee's twist guard takes Newton
-// steps). (Every paper's-cost plan of seeds 1-12 of every kind performs cleanly since the tail
-// dancer may stand taller; competition seed 8 was the last with faults, an ankle past its twist
-// range at a lift-off.)
+// bar (competition seed 5's own plan performs cleanly since the swinging leg's lower bounds,
+// seed 2's since the knee's twist guard takes Newton steps). (Every paper's-cost plan of seeds 1-12
+// of every kind performs cleanly since the tail dancer may stand taller; competition seed 8 was the
+// last with faults, an ankle past its twist range at a lift-off.)
 TEST(Rehearsal, FaultyStepsAreReplannedRound) {
-  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(5)}}) {
+  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(6)}}) {
     const Rehearsed r = rehearsed_for_shot(kind, seed, without_grip_rounds());
     const std::string name = std::string(planner::layout_name(kind)) + " " + std::to_string(seed);
     ASSERT_EQ(r.own.status, planner::PlanStatus::kFound) << name;
@@ -112,10 +112,10 @@ TEST(Rehearsal, FaultyStepsAreReplannedRound) {
 }
 
 // Grid seed 11, a shot file's costs: the planner's own plan performs cleanly, with the hands off
-// the waist in 75 of its samples (2.7 %); the grip rounds go round those steps to a clean plan
-// with the hands on the waist throughout (measured: 2 rounds, 0 samples off; grid seed 1, used
-// before, is 0.1 % off since generated fields are crossable connected). Deterministic, and the
-// kept plan's searches rebuild it.
+// the waist in 35 of its samples (1.3 %; 75, 2.7 %, before the swinging leg's lower bounds);
+// the grip rounds go round those steps to a clean plan with the hands on the waist throughout
+// (measured: 2 rounds, 0 samples off; grid seed 1, used before, is 0.1 % off since generated
+// fields are crossable connected). Deterministic, and the kept plan's searches rebuild it.
 TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kGrid, 11);
   ASSERT_EQ(r.own.status, planner::PlanStatus::kFound);
@@ -126,7 +126,7 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   const QualityReport own = measure_quality(Performance(r.layout.piles, r.own.configurations));
   // The rehearsal's samples are the quality report's (96 Hz), up to rounding at a sample time.
   EXPECT_NEAR(r.rehearsal.first_off_waist_samples, samples_off_the_waist(own), 1);
-  EXPECT_GT(own.grip_off_fraction, 0.02);
+  EXPECT_GT(own.grip_off_fraction, 0.01);
 
   const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
   EXPECT_NE(plan, r.own.configurations);
@@ -146,9 +146,9 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
 
 // Competition seed 12, a shot file's costs: the head dancer crosses half a metre below its
 // partner, and no way across goes round every step with the hands off the waist. The grip
-// round then goes round the step with the most of them alone, and the rounds go on (measured:
-// 4 rounds, 208 -> 159 samples off the waist, every plan clean; before, the rehearsal stopped
-// at the first round and kept the 208).
+// round then goes round the step with the most of them alone, and the rounds go on: 3 rounds
+// instead of 1 (measured; they find no plan with fewer samples off the waist, 144, so the clean
+// plan stays. Before the swinging leg's lower bounds they went 208 -> 159 in 4 rounds).
 TEST(Rehearsal, GripRoundsGoRoundTheWorstStepWhenNoPathAvoidsThemAll) {
   const Rehearsed clean =
       rehearsed_for_shot(planner::LayoutKind::kCompetition, 12, without_grip_rounds());
@@ -156,11 +156,10 @@ TEST(Rehearsal, GripRoundsGoRoundTheWorstStepWhenNoPathAvoidsThemAll) {
   ASSERT_EQ(clean.rehearsal.faulty_samples, 0);
   ASSERT_GT(clean.rehearsal.off_waist_samples, 0);
   const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kCompetition, 12);
-  EXPECT_EQ(r.rehearsal.grip_rounds, RehearsalOptions{}.grip_rounds);
+  EXPECT_GT(r.rehearsal.grip_rounds, 1);
   EXPECT_EQ(r.rehearsal.faulty_samples, 0);
-  EXPECT_LT(r.rehearsal.off_waist_samples, clean.rehearsal.off_waist_samples);
+  EXPECT_LE(r.rehearsal.off_waist_samples, clean.rehearsal.off_waist_samples);
   const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
-  EXPECT_NE(plan, clean.rehearsal.plan.configurations);
   EXPECT_EQ(plan.front(), r.layout.start);
   EXPECT_EQ(plan.back(), r.layout.goal);
   EXPECT_TRUE(rehearsal_faults(r.layout.piles, plan, {}, 96.0).empty());

@@ -320,14 +320,14 @@ TEST(CliPiles, GeneratedGridIsPlannable) {
   EXPECT_EQ(read_file(dir / "x.json"), read_file(dir / "y.json"));
 }
 
-// `plan` rehearses by default: on competition seed 8 the animator cannot perform some of the
+// `plan` rehearses by default: on competition seed 7 the animator cannot perform some of the
 // planner's steps cleanly, so the plan printed is replanned round them (what animate and render
-// use); --no-rehearsal prints the planner's own. (Competition seeds 3 and 1, used before,
-// perform cleanly: seed 3 since the knee's twist guard takes Newton steps, seed 1 since
-// generated fields are crossable connected.)
+// use); --no-rehearsal prints the planner's own. (Competition seeds 8, 3 and 1, used before,
+// perform cleanly: seed 8 since the swinging leg's lower bounds, seed 3 since the knee's twist
+// guard takes Newton steps, seed 1 since generated fields are crossable connected.)
 TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
   TempDir dir;
-  Result r = run(dir.path(), {"piles", "--layout", "competition", "--seed", "8", "-o", "q.json"});
+  Result r = run(dir.path(), {"piles", "--layout", "competition", "--seed", "7", "-o", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
   r = run(dir.path(), {"plan", "q.json", "--json"});
   ASSERT_EQ(r.code, 0) << describe(r);
@@ -345,7 +345,7 @@ TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
 
   r = run(dir.path(), {"plan", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, "rehearsed: 2 replans round 2 steps, 0 faulty samples left"))
+  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 2 steps, 0 faulty samples left"))
       << describe(r);
   // animate rehearses as plan does and gives the same account of it, grip rounds included.
   const std::size_t at = r.out.find("; rehearsed:");
