@@ -3,6 +3,8 @@
 #include "anim/rehearsal.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <iterator>
 
 #include "anim/body.h"
 #include "anim/performance.h"
@@ -94,10 +96,13 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
     r.plan = latest;
     r.search = replanned.search();
   };
+  auto step_of = [&](const StepFaults& f) {
+    return Step{latest.configurations[f.step], latest.configurations[f.step + 1]};
+  };
   while (!now.faults.empty() && r.rounds < options.max_rounds) {
     std::vector<Step> fresh;
     for (const StepFaults& f : now.faults) {
-      const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
+      const Step s = step_of(f);
       if (std::find(r.unavoidable.begin(), r.unavoidable.end(), s) == r.unavoidable.end())
         fresh.push_back(s);
     }
@@ -131,25 +136,21 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
   latest = r.plan;
   now = kept;
   while (r.off_waist_samples > 0 && r.grip_rounds < options.grip_rounds) {
-    const std::size_t before = avoid.size();
-    const std::vector<StepFaults>& handed = now.faults.empty() ? now.off_waist : now.faults;
-    for (const StepFaults& f : handed) {
-      const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
-      if (std::find(avoid.begin(), avoid.end(), s) == avoid.end()) avoid.push_back(s);
+    const std::ptrdiff_t before = std::ssize(avoid);
+    const StepFaults* worst = nullptr;  // of the steps not avoided yet, the most samples
+    for (const StepFaults& f : now.faults.empty() ? now.off_waist : now.faults) {
+      const Step s = step_of(f);
+      if (std::find(avoid.begin(), avoid.begin() + before, s) != avoid.begin() + before) continue;
+      if (!worst || f.samples > worst->samples) worst = &f;
+      if (std::find(avoid.begin() + before, avoid.end(), s) == avoid.end()) avoid.push_back(s);
     }
-    if (avoid.size() == before) break;
+    if (!worst) break;
     ++r.grip_rounds;
     planner::Plan plan = planner.plan(start, goal, search, avoid);
     if (plan.status != planner::PlanStatus::kFound) {
       // No way across round all of them: round the one with the most samples alone.
-      const StepFaults* worst = nullptr;
-      for (const StepFaults& f : handed) {
-        const Step s{latest.configurations[f.step], latest.configurations[f.step + 1]};
-        if (std::find(avoid.begin(), avoid.begin() + before, s) != avoid.begin() + before) continue;
-        if (!worst || f.samples > worst->samples) worst = &f;
-      }
-      avoid.resize(before);
-      avoid.push_back({latest.configurations[worst->step], latest.configurations[worst->step + 1]});
+      avoid.resize(std::size_t(before));
+      avoid.push_back(step_of(*worst));
       plan = planner.plan(start, goal, search, avoid);
     }
     if (plan.status != planner::PlanStatus::kFound) break;

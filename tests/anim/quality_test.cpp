@@ -106,13 +106,13 @@ TEST(Quality, GripReachesTheWaist) {
 
 // What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
 // every bar, no pop, and the hands on the waist far more often than on the paper's plans (about
-// 6 % of the samples off the waist there; docs/anim.md, "Status"). Measured: 0.13 % over the 24
-// plans, at most 1.8 % in one, at most 0.29 % per kind (0.32, 3.9 and 0.64 % before the tail
-// dancer's wider key grid where the hands stop short; 0.6, 6.3 and 1.5 % before the generated
-// fields were crossable connected; 0.9, 6.2 and 2.4 % before the tail
-// dancer's heel raise cost a tenth and the knee's twist guard took Newton steps; 1.2, 8.4 and
-// 3.5 % before the tail dancer's taller key candidate; 2.9, 8.4 and 5.4 % without the
-// rehearsal's grip rounds).
+// 5 % of the samples off the waist there; docs/anim.md, "Status"). Measured: 0.13 % over the 24
+// plans, at most 2.4 % in one, at most 0.40 % per kind (0.13, 1.8 and 0.29 % before the
+// swinging leg's lower bounds; 0.32, 3.9 and 0.64 % before the tail dancer's wider key grid where
+// the hands stop short; 0.6, 6.3 and 1.5 % before the generated fields were crossable connected;
+// 0.9, 6.2 and 2.4 % before the tail dancer's heel raise cost a tenth and the knee's twist guard
+// took Newton steps; 1.2, 8.4 and 3.5 % before the tail dancer's taller key candidate; 2.9, 8.4
+// and 5.4 % without the rehearsal's grip rounds).
 class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
 
 TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
