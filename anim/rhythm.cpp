@@ -3,21 +3,36 @@
 #include "anim/rhythm.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace liondance::anim {
 
+std::span<const RhythmField> rhythm_fields() {
+  static constexpr RhythmField kFields[] = {
+      {"bpm", &Rhythm::bpm, 0.0, 400.0, true},
+      {"beats_per_step", &Rhythm::beats_per_step, 0.0, 64.0, true},
+      {"exaggeration", &Rhythm::exaggeration, 0.0, 2.0, false},
+      {"anticipation", &Rhythm::anticipation, 0.0, 0.4, false},
+      {"settle", &Rhythm::settle, 0.0, 0.4, false},
+      {"lead_in_beats", &Rhythm::lead_in_beats, 0.0, 1e6, false},
+      {"hold_beats", &Rhythm::hold_beats, 0.0, 1e6, false},
+  };
+  return kFields;
+}
+
 void validate(const Rhythm& r) {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("rhythm: " + what); };
-  if (!(r.bpm > 0.0) || !std::isfinite(r.bpm)) fail("bpm must be positive");
-  if (!(r.beats_per_step > 0.0) || !std::isfinite(r.beats_per_step))
-    fail("beats_per_step must be positive");
-  if (!(r.exaggeration >= 0.0 && r.exaggeration <= 2.0)) fail("exaggeration must be in [0, 2]");
-  if (!(r.anticipation >= 0.0 && r.anticipation <= 0.4)) fail("anticipation must be in [0, 0.4]");
-  if (!(r.settle >= 0.0 && r.settle <= 0.4)) fail("settle must be in [0, 0.4]");
-  if (!(r.lead_in_beats >= 0.0) || !(r.hold_beats >= 0.0))
-    fail("lead_in_beats and hold_beats must be >= 0");
+  for (const RhythmField& f : rhythm_fields()) {
+    const double v = r.*f.member;
+    const bool low = f.above_min ? !(v > f.min) : !(v >= f.min);
+    if (low || !(v <= f.max)) {
+      std::ostringstream range;
+      range << (f.above_min ? "(" : "[") << f.min << ", " << f.max << "]";
+      throw std::invalid_argument("rhythm: " + std::string(f.name) + " must be in " +
+                                  range.str() + ", got " + std::to_string(v));
+    }
+  }
 }
 
 int frame_count(double seconds, double fps) {

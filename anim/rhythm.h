@@ -3,6 +3,7 @@
 // docs/anim.md, "Rhythm".
 
 #include <cstddef>
+#include <span>
 
 namespace liondance::anim {
 
@@ -31,9 +32,17 @@ struct Rhythm {
   }
 };
 
-// Throws std::invalid_argument naming the bad field (bpm <= 0, beats_per_step <= 0,
-// exaggeration outside [0, 2], anticipation or settle outside [0, 0.4], negative lead-in or
-// hold).
+// A rhythm field's name in a shot file (lion.rhythm) and its allowed range: one table for
+// validate and the shot reader.
+struct RhythmField {
+  const char* name;
+  double Rhythm::*member;
+  double min, max;  // inclusive, except min when above_min
+  bool above_min;   // a tempo or a step length of 0 is none
+};
+std::span<const RhythmField> rhythm_fields();
+
+// Throws std::invalid_argument naming the first field outside its range (rhythm_fields).
 void validate(const Rhythm& rhythm);
 
 // Frames that cover [0, seconds] at `fps`: frame f shows t = f / fps, the last one t <= seconds.

@@ -206,11 +206,6 @@ int run_animate(const AnimateArgs& args) {
 
   // Plan the footsteps.
   const shot::PlannerInput& input = shot.planner;
-  try {
-    anim::validate(shot.animation.rhythm);
-  } catch (const std::invalid_argument& e) {
-    return bad_input(shot.file + ": /lion/rhythm: " + e.what());
-  }
   anim::Rehearsal rehearsal;
   try {
     // Planned and rehearsed as render does it (pipeline/plan_cache.h): the same footsteps.

@@ -192,11 +192,6 @@ int run_plan(const PlanArgs& args) {
   }
   const shot::PlannerInput& input = shot.planner;
 
-  try {
-    if (!args.no_rehearsal) anim::validate(shot.animation.rhythm);
-  } catch (const std::invalid_argument& e) {
-    return bad_input(shot.file + ": /lion/rhythm: " + e.what());
-  }
   planner::Plan plan;
   std::optional<anim::Rehearsal> rehearsal;
   std::optional<Connection> connection;

@@ -74,11 +74,6 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.shot = shot;
-  try {
-    anim::validate(shot.animation.rhythm);  // before the rehearsal performs with it
-  } catch (const std::invalid_argument& e) {
-    throw ProductionError(shot.file + ": /lion/rhythm: " + e.what(), 2);
-  }
   CachedPlan cached;
   try {
     cached = cached_plan(shot.planner, shot.animation.rhythm, cache_dir);
@@ -96,7 +91,7 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
     d.performance = std::move(animated.performance);
     d.performance_from_cache = animated.from_cache;
   } catch (const std::invalid_argument& e) {
-    throw ProductionError(shot.file + ": /lion/rhythm: " + e.what(), 2);
+    throw ProductionError(shot.file + ": " + e.what(), 2);
   }
   d.cast = std::make_unique<anim::Cast>(make_shot_cast(shot, *d.performance));
   const std::string config =

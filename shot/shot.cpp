@@ -298,30 +298,15 @@ class Reader : public detail::FieldReader {
   anim::Rhythm read_rhythm(const JsonValue& v, const std::string& pointer) const {
     expect(v, Kind::kObject, pointer);
     anim::Rhythm r;
-    struct Field {
-      const char* name;
-      double anim::Rhythm::*member;
-      double min, max;  // allowed range; min itself is allowed unless positive_only
-      bool positive_only;
-    };
-    static constexpr Field kFields[] = {
-        {"bpm", &anim::Rhythm::bpm, 0.0, 400.0, true},
-        {"beats_per_step", &anim::Rhythm::beats_per_step, 0.0, 64.0, true},
-        {"exaggeration", &anim::Rhythm::exaggeration, 0.0, 2.0, false},
-        {"anticipation", &anim::Rhythm::anticipation, 0.0, 0.4, false},
-        {"settle", &anim::Rhythm::settle, 0.0, 0.4, false},
-        {"lead_in_beats", &anim::Rhythm::lead_in_beats, 0.0, 1e6, false},
-        {"hold_beats", &anim::Rhythm::hold_beats, 0.0, 1e6, false},
-    };
-    for (const Field& f : kFields) {
+    for (const anim::RhythmField& f : anim::rhythm_fields()) {
       const JsonValue* x = v.find(f.name);
       if (!x) continue;
       const std::string at = pointer_append(pointer, f.name);
-      const double value = f.positive_only ? positive_number(*x, at) : finite_number(*x, at);
-      if (value < f.min || value > f.max)
+      const double value = f.above_min ? positive_number(*x, at) : finite_number(*x, at);
+      if ((f.above_min ? value <= f.min : value < f.min) || value > f.max)
         fail(at, x->line,
-             "expected a number in [" + number_text(f.min) + ", " + number_text(f.max) + "], got " +
-                 x->text);
+             std::string("expected a number in ") + (f.above_min ? "(" : "[") +
+                 number_text(f.min) + ", " + number_text(f.max) + "], got " + x->text);
       r.*f.member = value;
     }
     return r;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include "anim/quality.h"
@@ -233,12 +234,35 @@ TEST(Performance, ShotLengthFollowsThePlanAndRhythm) {
     EXPECT_EQ(a.dancer, dancer_of_leg(a.leg));
   }
   EXPECT_EQ(frame_count(2.0, 24.0), 49);
-  Rhythm bad;
-  bad.bpm = 0.0;
-  EXPECT_THROW(validate(bad), std::invalid_argument);
-  bad = Rhythm{};
-  bad.exaggeration = 3.0;
-  EXPECT_THROW(validate(bad), std::invalid_argument);
+}
+
+// validate keeps the shot reader's ranges (one table): each field at its bounds passes (a tempo
+// or step of 0 excepted), just past them fails, naming the field.
+TEST(Rhythm, ValidateKeepsEveryFieldInItsRange) {
+  EXPECT_NO_THROW(validate(Rhythm{}));
+  for (const RhythmField& f : rhythm_fields()) {
+    SCOPED_TRACE(f.name);
+    auto with = [&](double v) {
+      Rhythm r;
+      r.*f.member = v;
+      return r;
+    };
+    EXPECT_NO_THROW(validate(with(f.max)));
+    for (double bad : {f.max * 1.001, f.above_min ? f.min : f.min - 0.001,
+                       std::numeric_limits<double>::quiet_NaN()}) {
+      try {
+        validate(with(bad));
+        ADD_FAILURE() << "accepted " << bad;
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(std::string("rhythm: ") + f.name + " must be in"),
+                  std::string::npos)
+            << e.what();
+      }
+    }
+    if (!f.above_min) {
+      EXPECT_NO_THROW(validate(with(f.min)));
+    }
+  }
 }
 
 TEST(Performance, RejectsBadInput) {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 namespace liondance::shot {
@@ -291,6 +292,32 @@ TEST(ShotErrors, LimitsAndCosts) {
       "posture": -0.2})"),
                     "/lion/costs/posture", 12);
   EXPECT_SHOT_ERROR(with(R"(    "costs": {"distance": 1e999})"), "/lion/costs/distance", 11);
+}
+
+// Every rhythm field's bounds: accepted at them (a step or tempo of 0 excepted), rejected just
+// past them, the message giving the range.
+TEST(ShotErrors, RhythmFieldsKeepTheirRanges) {
+  auto with = [](const std::string& field, double value) {
+    std::ostringstream v;
+    v.precision(17);
+    v << value;
+    return edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0],
+    "rhythm": {")" + field + "\": " + v.str() + "}");
+  };
+  for (const anim::RhythmField& f : anim::rhythm_fields()) {
+    SCOPED_TRACE(f.name);
+    const std::string pointer = std::string("/lion/rhythm/") + f.name;
+    EXPECT_EQ(parse_shot(with(f.name, f.max), "t.json").animation.rhythm.*f.member, f.max);
+    EXPECT_SHOT_ERROR(with(f.name, f.max * 1.001), pointer, 11);
+    if (f.above_min) {
+      EXPECT_SHOT_ERROR(with(f.name, f.min), pointer, 11);
+    } else {
+      EXPECT_EQ(parse_shot(with(f.name, f.min), "t.json").animation.rhythm.*f.member, f.min);
+      EXPECT_SHOT_ERROR(with(f.name, f.min - 0.001), pointer, 11);
+    }
+  }
+  EXPECT_STREQ(error_of(with("bpm", 500)).what(),
+               "t.json:11: /lion/rhythm/bpm: expected a number in (0, 400], got 500");
 }
 
 TEST(ShotErrors, LineOfTheValueNotTheKey) {
