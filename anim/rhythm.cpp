@@ -29,8 +29,8 @@ void validate(const Rhythm& r) {
     if (low || !(v <= f.max)) {
       std::ostringstream range;
       range << (f.above_min ? "(" : "[") << f.min << ", " << f.max << "]";
-      throw std::invalid_argument("rhythm: " + std::string(f.name) + " must be in " +
-                                  range.str() + ", got " + std::to_string(v));
+      throw std::invalid_argument("rhythm: " + std::string(f.name) + " must be in " + range.str() +
+                                  ", got " + std::to_string(v));
     }
   }
 }

@@ -305,8 +305,8 @@ class Reader : public detail::FieldReader {
       const double value = f.above_min ? positive_number(*x, at) : finite_number(*x, at);
       if ((f.above_min ? value <= f.min : value < f.min) || value > f.max)
         fail(at, x->line,
-             std::string("expected a number in ") + (f.above_min ? "(" : "[") +
-                 number_text(f.min) + ", " + number_text(f.max) + "], got " + x->text);
+             std::string("expected a number in ") + (f.above_min ? "(" : "[") + number_text(f.min) +
+                 ", " + number_text(f.max) + "], got " + x->text);
       r.*f.member = value;
     }
     return r;
