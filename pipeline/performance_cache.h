@@ -19,8 +19,8 @@ struct CachedPerformance {
 };
 
 // Reads `dir`/performance-<key>.txt when it is there and fits, else animates and writes it
-// (atomically). The key hashes the planner input, the rhythm and this executable (its size and
-// modification time: a rebuilt liondance never trusts an older build's cache). `searched`,
+// (atomically). The key hashes the planner input, the rhythm and this executable's bytes
+// (executable_digest: a different build never trusts another's cache). `searched`,
 // when given, is the outcome of this plan's searches already run (the rehearsal's): the
 // performance is rebuilt from it instead of searching again. Throws std::invalid_argument for
 // a bad rhythm.

@@ -1,6 +1,6 @@
 #include "pipeline/plan_cache.h"
 
-#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -46,6 +46,23 @@ bool read_cache(const std::filesystem::path& file, const std::string& key,
 
 }  // namespace
 
+const std::string& executable_digest() {
+  static const std::string digest = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    Fnv1a h;
+    std::size_t size = 0;
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+      h.add(buffer, std::size_t(in.gcount()));
+      size += std::size_t(in.gcount());
+    }
+    // Unreadable: a key no other process shares, so no cache is ever trusted.
+    if (size == 0 || in.bad()) return "unreadable-" + std::to_string(getpid());
+    return h.hex() + "-" + std::to_string(size);
+  }();
+  return digest;
+}
+
 std::string plan_key(const shot::PlannerInput& input) {
   Fnv1a h;
   h.add(shot::planner_input_json(input) + kPlannerRevision);
@@ -57,11 +74,7 @@ std::string animation_key_text(const shot::PlannerInput& input, const anim::Rhyt
   for (double x : {rhythm.bpm, rhythm.beats_per_step, rhythm.exaggeration, rhythm.anticipation,
                    rhythm.settle, rhythm.lead_in_beats, rhythm.hold_beats})
     text += " " + exact_double(x);
-  struct stat st {};
-  if (stat("/proc/self/exe", &st) == 0)
-    text += " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
-            std::to_string(st.st_mtim.tv_nsec);
-  return text;
+  return text + " " + executable_digest();
 }
 
 CachedPlan cached_plan(const shot::PlannerInput& input, const anim::Rhythm& rhythm,

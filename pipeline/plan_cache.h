@@ -1,7 +1,7 @@
 #pragma once
 // The shot's plan, computed once (planned and rehearsed by the animator, anim/rehearsal.h) and
 // kept in a file keyed by a hash of everything the plan depends on (piles, start, goal,
-// limits, costs, planner version; the rhythm and this binary, for the rehearsal), so that
+// limits, costs, planner version; the rhythm and this binary's bytes, for the rehearsal), so that
 // every frame of a range, and every farm task, animates the same footsteps without planning
 // again.
 
@@ -18,9 +18,14 @@ namespace liondance::pipeline {
 // FNV-1a 64 of the planner input as planner_input_json writes it (exact doubles), hex.
 std::string plan_key(const shot::PlannerInput& input);
 
+// FNV-1a 64 of this executable's bytes (hex) and its size, read once per process: a rebuilt
+// animator may perform differently, while the same build copied to every farm node, at
+// whatever time, keys alike.
+const std::string& executable_digest();
+
 // plan_key plus what the rehearsal and the animation depend on besides: the rhythm (exact
-// doubles) and this binary (its size and modification time: a rebuilt animator may perform
-// differently). Not hashed: the caches hash it with what else they hold.
+// doubles) and this binary (executable_digest). Not hashed: the caches hash it with what else
+// they hold.
 std::string animation_key_text(const shot::PlannerInput& input, const anim::Rhythm& rhythm);
 
 struct CachedPlan {

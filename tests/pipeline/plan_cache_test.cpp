@@ -5,8 +5,13 @@
 #include <stdlib.h>
 #include "tests/temp_dir.h"
 
-#include <fstream>
+#include <sys/stat.h>
 
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "core/fnv.h"
 #include "planner/layout.h"
 
 namespace liondance::pipeline {
@@ -50,6 +55,25 @@ TEST(PlanCache, KeyFollowsEverythingThePlanDependsOn) {
   b = a;
   std::swap(b.goal, b.start);
   EXPECT_NE(plan_key(b), key);
+}
+
+// The animation's caches key on this executable's bytes, not its file's time: the same build
+// on every farm node shares them, whenever it was copied there.
+TEST(PlanCache, TheExecutableIsKeyedByItsBytes) {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  ASSERT_FALSE(bytes.empty());
+  Fnv1a h;
+  h.add(bytes);
+  const std::string digest = h.hex() + "-" + std::to_string(bytes.size());
+  EXPECT_EQ(executable_digest(), digest);
+  const std::string text = animation_key_text(input(1), {});
+  EXPECT_EQ(text.substr(text.size() - digest.size()), digest) << text;
+  // A later time on the same bytes keys alike (the digest is this process's, read once: the
+  // time is what the old key held).
+  struct stat st {};
+  ASSERT_EQ(stat("/proc/self/exe", &st), 0);
+  EXPECT_EQ(text.find(std::to_string(st.st_mtim.tv_sec)), std::string::npos) << text;
 }
 
 // The cached plan is the rehearsed one, and the rehearsal depends on the rhythm too.
