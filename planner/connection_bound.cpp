@@ -36,11 +36,7 @@ ConnectionBound connection_bound(const Field& field, const Configuration& start,
   // The legs' ground distance to their goal piles, where the label is `enough` (0 elsewhere:
   // plain key order).
   auto to_goal = [&](const Configuration& q, double label) {
-    if (label > enough) return 0.0;
-    double d = 0.0;
-    for (int leg = 0; leg < kLegCount; ++leg)
-      d += length(piles[q[leg]].ground() - piles[goal[leg]].ground());
-    return d;
+    return label > enough ? 0.0 : ground_distance(piles, q, goal);
   };
   const std::uint64_t start_key = start.key(), goal_key = goal.key();
   const double start_reach = std::max(enough, connection_reach(piles, start));

@@ -229,6 +229,13 @@ double connection_reach(const Piles& piles, const Configuration& q) {
   return s.separation + std::max(0.0, -dz) + 0.2 * std::max(0.0, dz);
 }
 
+double ground_distance(const Piles& piles, const Configuration& a, const Configuration& b) {
+  double sum = 0.0;
+  for (int leg = 0; leg < kLegCount; ++leg)
+    sum += length(piles[b[leg]].ground() - piles[a[leg]].ground());
+  return sum;
+}
+
 double connection_cost(const Piles& piles, const Configuration& q) {
   const double over = std::max(0.0, connection_reach(piles, q) - 0.9) / 0.3;
   return over * over;

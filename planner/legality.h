@@ -50,6 +50,10 @@ double posture_cost(const Piles& piles, const Limits& limits, const Configuratio
 // dancer's plates above the tail dancer's (a lower head dancer costs as much reach as distance).
 double connection_reach(const Piles& piles, const Configuration& q);
 
+// The legs' summed ground (horizontal) distance from a's piles to b's, leg by leg: the paper's
+// "distance to the goal" that BFP orders by, and the connection bound's tie-break.
+double ground_distance(const Piles& piles, const Configuration& a, const Configuration& b);
+
 // Soft cost of how far q's dancers are from a connected lion: the tail dancer's hands reach the
 // head dancer's waist while connection_reach stays under about 0.9 m; the cost is
 // ((r - 0.9) / 0.3)^2 beyond that, 0 below.

@@ -192,14 +192,6 @@ struct Planner::Impl {
     return to_goal[0][q[0]] + to_goal[1][q[1]] + to_goal[2][q[2]] + to_goal[3][q[3]];
   }
 
-  // The paper's "distance to the goal": straight lines, leg by leg (BFP's ordering).
-  double straight_distance(const Configuration& q, const Configuration& goal) const {
-    double sum = 0.0;
-    for (int k = 0; k < kLegCount; ++k)
-      sum += length(ground[goal[k]] - ground[q[k]]);
-    return sum;
-  }
-
   // `base` plus the soft costs of standing in q, added in that order; the connection term only
   // when it is on (the paper's cost pays nothing for it in the hot path).
   double plus_soft_costs(double base, const Configuration& q) const {
@@ -269,7 +261,7 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
     // BFP orders by the paper's goodness: distance to the goal plus posture, ignoring the past.
     if (greedy) {
       Configuration q = Configuration::from_key(keys[n]);
-      return plus_soft_costs(costs.distance * straight_distance(q, goal), q);
+      return plus_soft_costs(costs.distance * ground_distance(field.piles(), q, goal), q);
     }
     return g[n] + weight * h[n];
   };

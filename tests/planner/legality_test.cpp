@@ -219,6 +219,15 @@ TEST(Legality, ConnectionCostGrowsWithSeparationAndAHeadDancerStandingLower) {
   }
 }
 
+// Leg by leg, horizontal only: heights do not count, and the order of the two does not either.
+TEST(Legality, GroundDistanceSumsTheLegsHorizontally) {
+  const lp::Piles piles{{0.0, 0.0, 1.0}, {3.0, 4.0, 2.5}, {1.0, 0.0, 0.5}, {1.0, 2.0, 1.0}};
+  const lp::Configuration a{{0, 0, 2, 2}}, b{{1, 0, 3, 2}};
+  EXPECT_EQ(lp::ground_distance(piles, a, a), 0.0);
+  EXPECT_DOUBLE_EQ(lp::ground_distance(piles, a, b), 5.0 + 2.0);
+  EXPECT_EQ(lp::ground_distance(piles, b, a), lp::ground_distance(piles, a, b));
+}
+
 TEST(Legality, MessagesNameTheConditionAndTheNumbers) {
   Stance s;
   s.piles[0].y = 0.7;  // head spread 0.95 -> fine; make it 1.2
