@@ -15,6 +15,7 @@
 #include "planner/connection_bound.h"
 #include "planner/layout.h"
 #include "planner/search.h"
+#include "shot/shot.h"
 
 namespace lp = liondance::planner;
 
@@ -34,9 +35,8 @@ Case& field(int piles) {
     Case c;
     c.layout = lp::generate_layout({lp::LayoutKind::kRandom, piles, 1});
     c.planner = std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{});
-    lp::CostWeights shot;
-    shot.connection = lp::CostWeights::kShotConnection;
-    c.connected = std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{}, shot);
+    c.connected =
+        std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{}, liondance::shot::shot_costs());
     it = cases.emplace(piles, std::move(c)).first;
   }
   return it->second;

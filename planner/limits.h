@@ -18,11 +18,8 @@ struct Limits {
   // L5: head dancer's feet midpoint H to tail dancer's T.
   double min_separation = 0.7;
   double max_separation = 1.6;
-  // Shot files, whose plans are animated and rehearsed, let the dancers stand closer
-  // (lion.limits.min_separation, default kShotMinSeparation): the tail dancer's hands then stay
-  // on the waist more often, and the rehearsal replans the few steps where the animator's joint
-  // ranges cannot take it (docs/planner.md, Limits).
-  static constexpr double kShotMinSeparation = 0.6;
+  // Shot files, whose plans are animated and rehearsed, let the dancers stand closer (their
+  // own default, shot/shot.h; docs/planner.md, Limits).
   // Optional, stricter (off when infinite): the swinging foot must clear every plate it passes
   // over; a step is illegal when a pile under its path rises more than this above the higher
   // of the two plates it joins.
@@ -41,9 +38,8 @@ struct CostWeights {
   double posture = 0.2;
   // Off by default: the paper's cost, and its speed (the per-leg heuristic cannot see this
   // term, so weighted A* expands 40-300x more nodes with it; docs/planner.md, Benchmark). Shot
-  // files, whose plans are animated, turn it on (lion.costs.connection, default kShotConnection).
+  // files, whose plans are animated, turn it on (shot/shot.h).
   double connection = 0.0;
-  static constexpr double kShotConnection = 3.0;
 };
 
 }  // namespace liondance::planner

@@ -35,16 +35,24 @@ class ShotError : public std::runtime_error {
   int line_;
 };
 
+// What shot files plan with where the planner library's defaults suit the paper's planner but
+// not an animated lion (docs/planner.md, Limits and Cost): the connection term on
+// (lion.costs.connection), and the dancers allowed closer (lion.limits.min_separation), so
+// that the tail dancer's hands stay on the waist more often; the rehearsal replans the few
+// steps where the animator's joint ranges cannot take it.
+inline constexpr double kShotConnection = 3.0;
+inline constexpr double kShotMinSeparation = 0.6;
+
 inline planner::CostWeights shot_costs() {
   planner::CostWeights c;
-  c.connection = planner::CostWeights::kShotConnection;
+  c.connection = kShotConnection;
   return c;
 }
 
 // The planner's limits for shot files: the dancers may stand closer than the library's default.
 inline planner::Limits shot_limits() {
   planner::Limits l;
-  l.min_separation = planner::Limits::kShotMinSeparation;
+  l.min_separation = kShotMinSeparation;
   return l;
 }
 

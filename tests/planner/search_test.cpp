@@ -19,6 +19,10 @@
 
 namespace lp = liondance::planner;
 
+// A connection weight for the tests that plan with the term on (shot files use 3,
+// shot/shot.h; the properties tested hold for any).
+constexpr double kConnectionWeight = 3.0;
+
 namespace {
 
 // ---- An independent reading of the rules (docs/planner.md), written from the spec. ----
@@ -246,7 +250,7 @@ TEST(Search, MatchesBruteForceOnRandomFields) {
     ++instances;
     // Every other instance with the connection term on (what shot files plan with).
     lp::CostWeights weights;
-    if (instances % 2) weights.connection = lp::CostWeights::kShotConnection;
+    if (instances % 2) weights.connection = kConnectionWeight;
     auto pick = [&] { return in.legal_configurations[rng() % in.legal_configurations.size()]; };
     auto s = pick(), g = pick();
     double optimum = brute_force(in.p, limits, weights, s, g);
@@ -551,7 +555,7 @@ TEST(ConnectionBound, MatchesBruteForceOnRandomFields) {
     }
     // The cheapest plan (connection term on) is never narrower; often it is wider.
     lp::CostWeights weights;
-    weights.connection = lp::CostWeights::kShotConnection;
+    weights.connection = kConnectionWeight;
     const lp::Plan plan = lp::Planner(in.piles, limits, weights).plan(start, goal);
     ASSERT_EQ(plan.status, lp::PlanStatus::kFound);
     const double plan_widest = lp::widest_reach(in.piles, plan.configurations).reach;

@@ -82,8 +82,8 @@ TEST(ParseShot, MinimalFileTakesDefaults) {
   EXPECT_EQ(in.limits.min_spread, d.min_spread);
   EXPECT_EQ(in.limits.max_spread, d.max_spread);
   EXPECT_EQ(in.limits.max_height_gap, d.max_height_gap);
-  EXPECT_EQ(in.limits.min_separation, planner::Limits::kShotMinSeparation);  // closer for shots
-  EXPECT_LT(planner::Limits::kShotMinSeparation, d.min_separation);
+  EXPECT_EQ(in.limits.min_separation, kShotMinSeparation);  // closer for shots
+  EXPECT_LT(kShotMinSeparation, d.min_separation);
   EXPECT_EQ(in.limits.max_separation, d.max_separation);
   EXPECT_TRUE(std::isinf(in.limits.max_swing_lift));
   const planner::CostWeights c = shot_costs();
@@ -91,7 +91,7 @@ TEST(ParseShot, MinimalFileTakesDefaults) {
   EXPECT_EQ(in.costs.distance, c.distance);
   EXPECT_EQ(in.costs.climb, c.climb);
   EXPECT_EQ(in.costs.posture, c.posture);
-  EXPECT_EQ(in.costs.connection, planner::CostWeights::kShotConnection);  // on for shots
+  EXPECT_EQ(in.costs.connection, kShotConnection);    // on for shots
   EXPECT_EQ(planner::CostWeights{}.connection, 0.0);  // the planner's own: the paper's cost
 }
 
