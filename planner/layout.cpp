@@ -579,7 +579,7 @@ std::optional<Plan> solve(const Piles& piles, const Limits& limits, const Config
                ? "every path makes the tail dancer reach more than " +
                      format_text("%.2f m", kConnectedReach) +
                      " for the head dancer's waist (at least " +
-                     format_text("%.2f m", bound.reach) + ")"
+                     format_text("%.3f m", bound.reach) + ")"
                : "the connection bound gave up";
   return std::nullopt;
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 
@@ -130,6 +131,27 @@ TEST(Layout, CountsOutsideTheRangeAreRefused) {
   EXPECT_THROW(lp::generate_layout({lp::LayoutKind::kCompetition, 401, 1, 0}),
                std::invalid_argument);
   EXPECT_THROW(lp::generate_layout({lp::LayoutKind::kGrid, 1, 1, -1}), std::invalid_argument);
+}
+
+// A field no path crosses within the grip's reach is drawn again; when every attempt is such a
+// field the error says so, with the least reach the last one forced (dancers made to stand at
+// least 1.1 m apart: quincunx seed 3's fields then force about 1.76 m).
+TEST(Layout, AFieldBeyondTheGripsReachIsRefusedSayingHowFar) {
+  lp::Limits apart;
+  apart.min_separation = 1.1;
+  try {
+    lp::generate_layout({lp::LayoutKind::kQuincunx, 0, 3, 0}, apart);
+    FAIL() << "generated a field beyond reach";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    const std::string lead =
+        "layout quincunx seed 3: no solvable layout in 16 attempts; last: every path makes the "
+        "tail dancer reach more than 1.50 m for the head dancer's waist (at least ";
+    ASSERT_EQ(what.substr(0, lead.size()), lead) << what;
+    const double least = std::stod(what.substr(lead.size()));
+    EXPECT_GT(least, 1.5) << what;
+    EXPECT_EQ(what.substr(what.size() - 3), " m)") << what;
+  }
 }
 
 TEST(Layout, ExplicitCountsAreExact) {
