@@ -56,11 +56,12 @@ struct Result {
   std::string err;
 };
 
-// Starts `liondance ARGS...` in `cwd` without waiting; stdout and stderr go to
-// cwd/.stdout and cwd/.stderr. Returns the child's pid (or -1).
-inline pid_t start(const fs::path& cwd, const std::vector<std::string>& args) {
+// Starts `liondance ARGS...` in `cwd` without waiting (`program`: another copy of it); stdout
+// and stderr go to cwd/.stdout and cwd/.stderr. Returns the child's pid (or -1).
+inline pid_t start(const fs::path& cwd, const std::vector<std::string>& args,
+                   const std::string& program = LIONDANCE_BINARY) {
   const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
-  std::vector<std::string> argv_storage{LIONDANCE_BINARY};
+  std::vector<std::string> argv_storage{program};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : argv_storage)
@@ -81,9 +82,10 @@ inline pid_t start(const fs::path& cwd, const std::vector<std::string>& args) {
 }
 
 // `liondance ARGS...` with `cwd` as the working directory.
-inline Result run(const fs::path& cwd, const std::vector<std::string>& args) {
+inline Result run(const fs::path& cwd, const std::vector<std::string>& args,
+                  const std::string& program = LIONDANCE_BINARY) {
   const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
-  const pid_t pid = start(cwd, args);
+  const pid_t pid = start(cwd, args, program);
   Result r;
   int status = 0;
   if (pid < 0 || waitpid(pid, &status, 0) != pid) return r;

@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -157,6 +158,38 @@ TEST(RenderCli, FramesAndResumeWorkWithoutTheImagePlugin) {
   EXPECT_FALSE(fs::exists(dir / "out/tiny.0004.exr")) << "it fails before rendering";
   EXPECT_TRUE(contains(r.err, "cannot load the OpenImageIO plugin")) << r.err;
   EXPECT_TRUE(contains(r.err, missing)) << r.err;
+}
+
+// The plan and performance caches are keyed by the executable's bytes: a copy of the same
+// build made at another time (another farm node's) reads what the first wrote; a build with
+// other bytes (here one more byte at the end, which the loader ignores) plans again.
+TEST(RenderCli, CopiesOfTheSameBuildShareTheCachesOtherBuildsDoNot) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  const fs::path a = dir / "node-a/liondance", b = dir / "node-b/liondance",
+                 other = dir / "other/liondance";
+  for (const fs::path& copy : {a, b, other}) {
+    fs::create_directories(copy.parent_path());
+    fs::copy_file(LIONDANCE_BINARY, copy);
+  }
+  fs::last_write_time(b, fs::last_write_time(a) - std::chrono::hours(24));
+  {
+    std::ofstream grown(other, std::ios::binary | std::ios::app);
+    grown.put('\0');
+  }
+  auto render = [&](const fs::path& program, const char* frame) {
+    const Result r = run(dir.path(), {"render", "tiny.json", "--frames", frame, "--no-preview"},
+                         program.string());
+    EXPECT_EQ(r.code, 0) << describe(r);
+    return r.err;
+  };
+  EXPECT_TRUE(contains(render(a, "1"), "plan computed, animation computed"));
+  const std::string copy = render(b, "2");
+  EXPECT_TRUE(contains(copy, "plan cached, animation cached")) << copy;
+  const std::string rebuilt = render(other, "3");
+  EXPECT_TRUE(contains(rebuilt, "plan computed, animation computed")) << rebuilt;
+  for (const char* f : {"out/tiny.0001.exr", "out/tiny.0002.exr", "out/tiny.0003.exr"})
+    pixels_of(dir / f);  // each a whole frame
 }
 
 TEST(RenderCli, BadShotFieldsAndFrameListsExit2NamingTheField) {
