@@ -27,10 +27,10 @@ void validate(const Rhythm& r) {
     const double v = r.*f.member;
     const bool low = f.above_min ? !(v > f.min) : !(v >= f.min);
     if (low || !(v <= f.max)) {
-      std::ostringstream range;
-      range << (f.above_min ? "(" : "[") << f.min << ", " << f.max << "]";
-      throw std::invalid_argument("rhythm: " + std::string(f.name) + " must be in " + range.str() +
-                                  ", got " + std::to_string(v));
+      std::ostringstream what;
+      what << "rhythm: " << f.name << " must be in " << (f.above_min ? "(" : "[") << f.min << ", "
+           << f.max << "], got " << v;
+      throw std::invalid_argument(what.str());
     }
   }
 }

@@ -263,6 +263,14 @@ TEST(Rhythm, ValidateKeepsEveryFieldInItsRange) {
       EXPECT_NO_THROW(validate(with(f.min)));
     }
   }
+  Rhythm fast;
+  fast.bpm = 500.0;
+  try {
+    validate(fast);
+    ADD_FAILURE() << "accepted 500 bpm";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "rhythm: bpm must be in (0, 400], got 500");
+  }
 }
 
 TEST(Performance, RejectsBadInput) {
