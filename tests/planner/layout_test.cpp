@@ -148,9 +148,12 @@ TEST(Layout, AFieldBeyondTheGripsReachIsRefusedSayingHowFar) {
         "layout quincunx seed 3: no solvable layout in 16 attempts; last: every path makes the "
         "tail dancer reach more than 1.50 m for the head dancer's waist (at least ";
     ASSERT_EQ(what.substr(0, lead.size()), lead) << what;
-    const double least = std::stod(what.substr(lead.size()));
-    EXPECT_GT(least, 1.5) << what;
-    EXPECT_EQ(what.substr(what.size() - 3), " m)") << what;
+    // To the millimetre, so that a reach just over 1.50 m does not read "at least 1.50 m".
+    const std::string rest = what.substr(lead.size());
+    ASSERT_EQ(rest.size(), std::string("1.765 m)").size()) << what;
+    EXPECT_EQ(rest[1], '.') << what;
+    EXPECT_EQ(rest.substr(5), " m)") << what;
+    EXPECT_GT(std::stod(rest), 1.5) << what;
   }
 }
 
