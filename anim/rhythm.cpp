@@ -2,6 +2,7 @@
 
 #include "anim/rhythm.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -22,16 +23,26 @@ std::span<const RhythmField> rhythm_fields() {
   return kFields;
 }
 
+bool RhythmField::admits(double value) const {
+  return (above_min ? value > min : value >= min) && value <= max;
+}
+
+std::string RhythmField::range() const {
+  auto text = [](double x) {
+    char buf[32];
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+    return ec == std::errc() ? std::string(buf, end) : std::string("?");
+  };
+  return (above_min ? "(" : "[") + text(min) + ", " + text(max) + "]";
+}
+
 void validate(const Rhythm& r) {
   for (const RhythmField& f : rhythm_fields()) {
     const double v = r.*f.member;
-    const bool low = f.above_min ? !(v > f.min) : !(v >= f.min);
-    if (low || !(v <= f.max)) {
-      std::ostringstream what;
-      what << "rhythm: " << f.name << " must be in " << (f.above_min ? "(" : "[") << f.min << ", "
-           << f.max << "], got " << v;
-      throw std::invalid_argument(what.str());
-    }
+    if (f.admits(v)) continue;
+    std::ostringstream what;
+    what << "rhythm: " << f.name << " must be in " << f.range() << ", got " << v;
+    throw std::invalid_argument(what.str());
   }
 }
 

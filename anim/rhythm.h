@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 
 namespace liondance::anim {
 
@@ -39,6 +40,9 @@ struct RhythmField {
   double Rhythm::*member;
   double min, max;  // inclusive, except min when above_min
   bool above_min;   // a tempo or a step length of 0 is none
+
+  bool admits(double value) const;  // false for NaN
+  std::string range() const;        // "(0, 400]", "[0, 2]"
 };
 std::span<const RhythmField> rhythm_fields();
 

@@ -15,11 +15,11 @@ struct Limits {
   double min_spread = 0.25;
   double max_spread = 1.0;
   double max_height_gap = 0.6;
-  // L5: head dancer's feet midpoint H to tail dancer's T.
+  // L5: head dancer's feet midpoint H to tail dancer's T. Shot files, whose plans are animated
+  // and rehearsed, let the dancers stand closer (their own default, shot/shot.h;
+  // docs/planner.md, Limits).
   double min_separation = 0.7;
   double max_separation = 1.6;
-  // Shot files, whose plans are animated and rehearsed, let the dancers stand closer (their
-  // own default, shot/shot.h; docs/planner.md, Limits).
   // Optional, stricter (off when infinite): the swinging foot must clear every plate it passes
   // over; a step is illegal when a pile under its path rises more than this above the higher
   // of the two plates it joins.

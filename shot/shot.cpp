@@ -303,10 +303,8 @@ class Reader : public detail::FieldReader {
       if (!x) continue;
       const std::string at = pointer_append(pointer, f.name);
       const double value = f.above_min ? positive_number(*x, at) : finite_number(*x, at);
-      if ((f.above_min ? value <= f.min : value < f.min) || value > f.max)
-        fail(at, x->line,
-             std::string("expected a number in ") + (f.above_min ? "(" : "[") + number_text(f.min) +
-                 ", " + number_text(f.max) + "], got " + x->text);
+      if (!f.admits(value))
+        fail(at, x->line, "expected a number in " + f.range() + ", got " + x->text);
       r.*f.member = value;
     }
     return r;
