@@ -74,6 +74,10 @@ constexpr int kSearchPasses = 2;
 // A key whose best candidate leaves the tail dancer's hands this far short of the waist (at
 // any moment scored) tries a wider grid of candidates.
 constexpr double kWideSearchGap = 0.001;
+// The key search's check (build_keys): samples per second, and the least spacing (share of a
+// step) between two moments it adds.
+constexpr double kKeyCheckRate = 96.0;
+constexpr double kKeyCheckSpacing = 0.05;
 
 Vec3 flat(Vec3 v) {
   return {v.x, v.y, 0.0};
@@ -136,7 +140,14 @@ double smooth5_inverse(double y) {
 }
 
 constexpr double kSwivelProbe = 1e-3;               // radians, for the guards' rates
-constexpr double kAbductionMargin = 4.0 * kDegree;  // the guard acts this near the limits
+constexpr double kAbductionMargin = 4.0 * kDegree;  // the guards act this near the limits
+// The roll guard's turn keeps the hip's and the ankle's twists this far inside their ranges,
+constexpr double kRollMargin = 2.0 * kDegree;
+// and acts on rolls up to 45 degrees, fading out by 60: near 90 degrees the Euler angles
+// (y-x-z) are singular, and legs folded that far (a flat foot's first solve, before the heel
+// rises) gave it meaningless rates.
+constexpr double kRollGuardTo = 60.0 * kDegree;
+constexpr double kRollGuardFade = 15.0 * kDegree;
 
 // x kept inside the middle 90% of [r.min, r.max]: unchanged up to 80% of that half-width,
 // then approaching its edge asymptotically (C1). A locked range [m, m] gives m. With `slope`,
@@ -197,6 +208,15 @@ double smooth_min(double a, double b, double w) {
 }
 double smooth_max(double a, double b, double w) {
   return -smooth_min(-a, -b, w);
+}
+// x >= 0 kept below cap: unchanged up to 0.8 cap, then approaching cap asymptotically (C1 in x,
+// and 0 at 0 whatever the cap; 0 for a cap <= 0).
+double soft_cap(double x, double cap) {
+  if (!(cap > 0.0)) return 0.0;
+  const double edge = 0.8 * cap, m = 0.2 * cap;
+  if (x <= edge) return x;
+  const double z = (x - edge) / m;
+  return edge + m * z / (1.0 + z);
 }
 // How far x lies beyond [inside.min, inside.max] (negative below), C1 over width w: 0 inside.
 double soft_excess(double x, DofRange inside, double w) {
@@ -305,6 +325,7 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
     const DofRange twist = joint_limits(hip).range[2];
     const DofRange foot_twist = joint_limits(hip + 2).range[2];
     const DofRange abduction = joint_limits(hip).range[1];
+    const DofRange foot_roll = joint_limits(hip + 2).range[1];
     const Quat pelvis_inv = conjugate(world[kPelvis].rotation);
     auto solve = [&](double raise) {
       const Vec3 root = world[hip].translation;
@@ -337,6 +358,30 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
               root, ankle, s.thigh(), s.shank(), rotate(axis_angle(up, kSwivelProbe), pole), 1.0);
           const double slope = (euler_yxz(pelvis_inv * probe.upper).y - e.y) / kSwivelProbe;
           turn -= std::clamp(b_excess * slope / (slope * slope + 0.05), -0.5, 0.5);
+        }
+        // Roll guard, for a planted leg (faded out with relax): likewise the turn that takes the
+        // ankle's inversion or eversion back towards its soft limit. The knee's swivel tilts the
+        // shank across the foot, so a pelvis leaning across a planted foot rolls the ankle less,
+        // but it twists the hip and the ankle: the turn only spends the room both twists have
+        // inside their ranges (less kRollMargin, by soft_cap), so it never trades a roll past
+        // its range for a twist past its.
+        const Vec3 ea = euler_yxz(conjugate(leg.lower) * foot);
+        const double r_excess =
+            (1.0 - t.relax[side]) * smooth5((kRollGuardTo - std::fabs(ea.y)) / kRollGuardFade) *
+            soft_excess(ea.y, {foot_roll.min + kAbductionMargin, foot_roll.max - kAbductionMargin},
+                        kAbductionMargin);
+        if (r_excess != 0.0) {
+          const TwoBoneSolution probe = solve_two_bone(
+              root, ankle, s.thigh(), s.shank(), rotate(axis_angle(up, kSwivelProbe), pole), 1.0);
+          const Vec3 eap = euler_yxz(conjugate(probe.lower) * foot);
+          const double slope = (eap.y - ea.y) / kSwivelProbe;
+          const double wanted = -std::clamp(r_excess * slope / (slope * slope + 0.05), -0.5, 0.5);
+          // Turning by +x moves the hip's twist by about +x and the ankle's by -x.
+          const double room_down =
+              std::min(c - (twist.min + kRollMargin), (foot_twist.max - kRollMargin) - ca);
+          const double room_up =
+              std::min((twist.max - kRollMargin) - c, ca - (foot_twist.min + kRollMargin));
+          turn += wanted >= 0.0 ? soft_cap(wanted, room_up) : -soft_cap(-wanted, room_down);
         }
         if (turn == 0.0) break;
         pole = rotate(axis_angle(up, turn), pole);
@@ -1110,13 +1155,15 @@ void Performance::build_keys() {
   // in-betweens are checked: joint limits and reach are hard (1e6 each), then body contact, the
   // tail's grip, and a preference for the plain rule.
   const double T = rhythm_.step_seconds();
-  bool both_sides = false;  // second pass: the step leaving the key is scored too
+  bool both_sides = false;                    // second pass: the step leaving the key is scored too
+  std::vector<std::vector<double>> extra(n);  // the check's moments, per key (below)
   auto moments = [&](std::size_t i) {
     std::vector<double> ts{step_begin(i)};
     for (double u : {0.1, 0.25, 0.4, 0.5, 0.55, 0.7, 0.85, 0.95}) {
       if (i > 0) ts.push_back(step_begin(i - 1) + u * T);
       if (both_sides && i + 1 < n) ts.push_back(step_begin(i) + u * T);
     }
+    ts.insert(ts.end(), extra[i].begin(), extra[i].end());
     return ts;
   };
   // In the second pass the head dancer's key also answers for the tail dancer's grip and for
@@ -1164,12 +1211,13 @@ void Performance::build_keys() {
   }
   // Two passes: forward, each key against the step into it; then each key against both of
   // its steps, with all the others set.
-  for (int pass = 0; pass < kSearchPasses; ++pass) {
-    both_sides = pass > 0;
+  auto search_keys = [&](bool both, const std::vector<char>& which) {
+    both_sides = both;
     // Head dancer: pelvis height and fore-aft offset around the rule (-0.2: leaning back
     // towards a partner far behind).
     const double hk = skeletons_[kHeadDancer].scale();
     for (std::size_t i = 0; i < n; ++i) {
+      if (!which[i]) continue;
       double best = kInf;
       KeyPosture chosen = keys_[i][kHeadDancer];
       for (double dip : {0.0, -0.04, 0.04, -0.08, 0.08})
@@ -1190,6 +1238,7 @@ void Performance::build_keys() {
     // moment the tail dancer's head touched the head dancer's chest there (14.5 mm deep).
     const double tk = skeletons_[kTailDancer].scale();
     for (std::size_t i = 0; i < n; ++i) {
+      if (!which[i]) continue;
       double best = kInf, best_gap = 0.0;
       KeyPosture chosen = keys_[i][kTailDancer];
       auto tail_try = [&](double bend, double shift, double dip) {
@@ -1222,7 +1271,36 @@ void Performance::build_keys() {
                 tail_try((20.0 + 20.0 * b) * kDegree, shift, dip);
       keys_[i][kTailDancer] = chosen;
     }
+  };
+  for (int pass = 0; pass < kSearchPasses; ++pass)
+    search_keys(pass > 0, std::vector<char>(n, 1));
+
+  // The check: the scored moments can miss a joint leaving its range between them (a swinging
+  // leg folding where the pelvis constraint's bounds meet, near a lift-off). The samples at
+  // kKeyCheckRate with a DOF out of range or a limb out of reach join the moments of their
+  // step's two keys (at most one per kKeyCheckSpacing of a step), and those keys are searched
+  // once more, as in the second pass.
+  std::vector<char> again(n, 0);
+  bool faulty = false;
+  for (std::size_t step = 0; step + 1 < n; ++step) {
+    double last = -kInf;
+    for (int k = 0;; ++k) {
+      const double t = step_begin(step) + k / kKeyCheckRate;
+      if (t >= step_begin(step + 1)) break;
+      if (t - last < kKeyCheckSpacing * T) continue;
+      const DancerPoses p = evaluate(t, true);
+      if (p.unreached_by[0] + p.unreached_by[1] == 0 && check_limits(p.pose[0]).empty() &&
+          check_limits(p.pose[1]).empty())
+        continue;
+      last = t;
+      for (std::size_t key : {step, step + 1}) {
+        extra[key].push_back(t);
+        again[key] = 1;
+      }
+      faulty = true;
+    }
   }
+  if (faulty) search_keys(true, again);
 }
 
 // Actions: one edge of the stance action graph per footstep.

@@ -149,6 +149,25 @@ TEST(Performance, SwingClearsEveryPile) {
 // The free foot is kept 0.4 leg lengths under its hip on a level step and 0.5 on a step down,
 // where the foot stays high while the pelvis sinks (docs/anim.md, "Pelvis constraint"), and
 // the pelvis constraint holds that bound through the swing.
+// The tail dancer's pelvis leaning 0.2 m across its right foot (turned out 20 degrees more,
+// on the lower plate) would roll that ankle 37.2 degrees, past its 35-degree inversion: the
+// roll guard swivels the knee until the roll is back in range, the twists inside theirs.
+TEST(Performance, AKneeSwivelsToKeepAPlantedAnkleInItsRollRange) {
+  const Piles piles{{1.1, 0.25, 1.0}, {1.1, -0.25, 1.0}, {0.0, 0.3, 1.2}, {0.0, -0.3, 1.0}};
+  const std::vector<Configuration> one{{{0, 1, 2, 3}}};
+  const Performance rule(piles, one);
+  PerformanceSearch leaning = rule.search();
+  leaning.keys[0][kTailDancer].pelvis += Vec3{0.0, 0.2, -0.1};
+  leaning.plant_yaws[3] += 20.0 * kDegree;
+  const Performance leant(piles, one, Rhythm{}, leaning);
+  const DancerPoses p = leant.pose_at(0.0);
+  const double roll = euler_yxz(p.pose[kTailDancer].rotation[kRAnkle]).y;
+  EXPECT_GT(roll, 30.0 * kDegree);  // the lean still rolls it, within the range
+  EXPECT_LE(roll, joint_limits(kRAnkle).range[1].max);
+  EXPECT_TRUE(check_limits(p.pose[kTailDancer]).empty());
+  EXPECT_EQ(p.unreached_by[kTailDancer], 0);
+}
+
 TEST(Performance, ASwingingFootStaysFurtherUnderTheHipOnAStepDown) {
   auto step_to = [](double height) {
     Piles piles = stance_piles(0.5);
