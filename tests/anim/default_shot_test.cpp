@@ -1,6 +1,6 @@
 // The default shot (scenes/default.json), the one a new user renders first: its plan keeps the
 // dancers connected (L5 in [0.6, 1.2] m, the start and goal one row apart), and its animation
-// meets every bar with the tail dancer's hands on the head dancer's waist most of the time
+// meets every bar with the tail dancer's hands on the head dancer's waist throughout
 // (docs/anim.md, "Status").
 
 #include <gtest/gtest.h>
@@ -38,11 +38,14 @@ TEST(DefaultShot, MeetsTheBarsWithTheHandsOnTheWaist) {
   EXPECT_EQ(r.ik_failures, 0);
   EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
   EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
-  // Measured 2.2 %, worst gap 81 mm, the planner's own 25 steps (8.3 % and 98 mm with the trunk
-  // bending at most 80 degrees, 19.9 % and 0.20 m with the grips on the flanks, 77 % with the
-  // old [0.7, 1.6] m and a start two rows apart).
-  EXPECT_LE(r.grip_off_fraction, 0.04);
-  EXPECT_LE(r.max_grip_gap_mm, 100.0);
+  // Measured: the hands on the waist throughout, worst gap 31 mm, 26 steps (the first grip
+  // round's plan). Before the ankle's roll guard: 13 samples off (0.4 %), the planner's own
+  // plan kept. Earlier: 2.2 % and 81 mm (the planner's own 25 steps), 8.3 % and 98 mm with the
+  // trunk bending at most 80 degrees, 19.9 % and 0.20 m with the grips on the flanks, 77 % with
+  // the old [0.7, 1.6] m and a start two rows apart.
+  EXPECT_EQ(rehearsal.off_waist_samples, 0);
+  EXPECT_EQ(r.grip_off_fraction, 0.0);
+  EXPECT_LE(r.max_grip_gap_mm, 50.0);
 }
 
 }  // namespace
