@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -74,9 +75,11 @@ constexpr int kSearchPasses = 2;
 // A key whose best candidate leaves the tail dancer's hands this far short of the waist (at
 // any moment scored) tries a wider grid of candidates.
 constexpr double kWideSearchGap = 0.001;
-// The key search's check (build_keys): samples per second, and the least spacing (share of a
-// step) between two moments it adds.
-constexpr double kKeyCheckRate = 96.0;
+// The rate at which the searches check a performance (the key search's check, the foot yaws'
+// refinement): the quality report's and the rehearsal's. At 48 Hz an ankle 0.005 degrees past
+// its range in one 96 Hz sample went unseen (random seed 2, paper's cost).
+constexpr double kCheckRate = 96.0;
+// The least spacing (share of a step) between two moments the key search's check adds.
 constexpr double kKeyCheckSpacing = 0.05;
 
 Vec3 flat(Vec3 v) {
@@ -337,7 +340,8 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
       for (int round = 0; round < 3; ++round) {
         const Vec3 e = euler_yxz(pelvis_inv * leg.upper);
         const double c = e.z;
-        const double ca = euler_yxz(conjugate(leg.lower) * foot).z;
+        const Vec3 ea = euler_yxz(conjugate(leg.lower) * foot);  // the ankle: roll y, twist z
+        const double ca = ea.z;
         // A Newton step on the sum of both excesses: where the hip and the ankle are both past
         // their soft limits each gains on the turn, and a full step for each overshot (the
         // rounds then swung the knee by +118, -67, +34 degrees, a knee flip between samples).
@@ -353,10 +357,16 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
             t.relax[side] *
             soft_excess(e.y, {abduction.min + kAbductionMargin, abduction.max - kAbductionMargin},
                         kAbductionMargin);
+        // The leg with the knee turned by kSwivelProbe, for the guards' rates (solved once).
+        std::optional<TwoBoneSolution> probe;
+        auto probed = [&]() -> const TwoBoneSolution& {
+          if (!probe)
+            probe = solve_two_bone(root, ankle, s.thigh(), s.shank(),
+                                   rotate(axis_angle(up, kSwivelProbe), pole), 1.0);
+          return *probe;
+        };
         if (b_excess != 0.0) {
-          const TwoBoneSolution probe = solve_two_bone(
-              root, ankle, s.thigh(), s.shank(), rotate(axis_angle(up, kSwivelProbe), pole), 1.0);
-          const double slope = (euler_yxz(pelvis_inv * probe.upper).y - e.y) / kSwivelProbe;
+          const double slope = (euler_yxz(pelvis_inv * probed().upper).y - e.y) / kSwivelProbe;
           turn -= std::clamp(b_excess * slope / (slope * slope + 0.05), -0.5, 0.5);
         }
         // Roll guard, for a planted leg (faded out with relax): likewise the turn that takes the
@@ -365,15 +375,12 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
         // but it twists the hip and the ankle: the turn only spends the room both twists have
         // inside their ranges (less kRollMargin, by soft_cap), so it never trades a roll past
         // its range for a twist past its.
-        const Vec3 ea = euler_yxz(conjugate(leg.lower) * foot);
         const double r_excess =
             (1.0 - t.relax[side]) * smooth5((kRollGuardTo - std::fabs(ea.y)) / kRollGuardFade) *
             soft_excess(ea.y, {foot_roll.min + kAbductionMargin, foot_roll.max - kAbductionMargin},
                         kAbductionMargin);
         if (r_excess != 0.0) {
-          const TwoBoneSolution probe = solve_two_bone(
-              root, ankle, s.thigh(), s.shank(), rotate(axis_angle(up, kSwivelProbe), pole), 1.0);
-          const Vec3 eap = euler_yxz(conjugate(probe.lower) * foot);
+          const Vec3 eap = euler_yxz(conjugate(probed().lower) * foot);
           const double slope = (eap.y - ea.y) / kSwivelProbe;
           const double wanted = -std::clamp(r_excess * slope / (slope * slope + 0.05), -0.5, 0.5);
           // Turning by +x moves the hip's twist by about +x and the ankle's by -x.
@@ -956,14 +963,11 @@ std::vector<double> Performance::choose_foot_yaws() {
 }
 
 // Second look at the foot yaws, with the keys built: a plant whose leg still leaves its joint
-// ranges while it stands (sampled at kRefineRate from kRefineMargin before landing to as long
+// ranges while it stands (sampled at kCheckRate from kRefineMargin before landing to as long
 // after lifting) tries every candidate turn again, scored with the real pose_at over that
 // interval: 1 per DOF-sample of that dancer out of range + the leg's squared excess beyond 80%
 // of its half ranges + kYawPreference delta^2; the swings are rebuilt after each change.
 namespace {
-// The quality report's and the rehearsal's rate: at 48 Hz an ankle 0.005 degrees past its
-// range in one 96 Hz sample went unseen (random seed 2, paper's cost).
-constexpr double kRefineRate = 96.0;
 constexpr double kRefineMargin = 0.3;
 }  // namespace
 
@@ -975,7 +979,7 @@ void Performance::refine_foot_yaws(const std::vector<double>& rule_yaw) {
     const double t1 = std::min(plants_[p].t_lift + kRefineMargin, duration());
     auto cost = [&](bool count_only) {
       double c = 0.0;
-      for (double t = t0; t <= t1; t += 1.0 / kRefineRate) {
+      for (double t = t0; t <= t1; t += 1.0 / kCheckRate) {
         const DancerPoses pose = evaluate(t, d == kTailDancer);
         c += double(check_limits(pose.pose[d]).size());
         if (count_only) continue;
@@ -1277,7 +1281,7 @@ void Performance::build_keys() {
 
   // The check: the scored moments can miss a joint leaving its range between them (a swinging
   // leg folding where the pelvis constraint's bounds meet, near a lift-off). The samples at
-  // kKeyCheckRate with a DOF out of range or a limb out of reach join the moments of their
+  // kCheckRate with a DOF out of range or a limb out of reach join the moments of their
   // step's two keys (at most one per kKeyCheckSpacing of a step), and those keys are searched
   // once more, as in the second pass.
   std::vector<char> again(n, 0);
@@ -1285,7 +1289,7 @@ void Performance::build_keys() {
   for (std::size_t step = 0; step + 1 < n; ++step) {
     double last = -kInf;
     for (int k = 0;; ++k) {
-      const double t = step_begin(step) + k / kKeyCheckRate;
+      const double t = step_begin(step) + k / kCheckRate;
       if (t >= step_begin(step + 1)) break;
       if (t - last < kKeyCheckSpacing * T) continue;
       const DancerPoses p = evaluate(t, true);
