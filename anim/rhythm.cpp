@@ -2,11 +2,12 @@
 
 #include "anim/rhythm.h"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "planner/text.h"
 
 namespace liondance::anim {
 
@@ -28,12 +29,8 @@ bool RhythmField::admits(double value) const {
 }
 
 std::string RhythmField::range() const {
-  auto text = [](double x) {
-    char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-    return ec == std::errc() ? std::string(buf, end) : std::string("?");
-  };
-  return (above_min ? "(" : "[") + text(min) + ", " + text(max) + "]";
+  using planner::shortest_text;
+  return (above_min ? "(" : "[") + shortest_text(min) + ", " + shortest_text(max) + "]";
 }
 
 void validate(const Rhythm& r) {

@@ -3,11 +3,11 @@
 // JSON pointer and the line. Internal to the shot library (shot.cpp, shot_look.cpp).
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <string_view>
 
+#include "planner/text.h"
 #include "shot/json_source.h"
 #include "shot/shot.h"
 
@@ -113,11 +113,7 @@ class FieldReader {
     }
   }
 
-  static std::string number_text(double x) {
-    char buf[64];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-    return ec == std::errc() ? std::string(buf, end) : std::string("?");
-  }
+  static std::string number_text(double x) { return planner::shortest_text(x); }
 
   const std::string& file() const { return file_; }
 
