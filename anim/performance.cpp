@@ -1035,6 +1035,7 @@ void Performance::build_swings() {
     // straight line between the two plate centres, seen from above.
     const double half_diag =
         0.5 * std::sqrt(s.foot_length() * s.foot_length() + s.foot_width() * s.foot_width());
+    auto under_sole = [&](std::size_t p) { return piles_[p].radius + half_diag + 0.05; };
     const Vec3 ab = flat(b.sole - a.sole);
     const double ab2 = dot(ab, ab);
     w.highest = std::max(a.sole.z, b.sole.z);
@@ -1044,7 +1045,7 @@ void Performance::build_swings() {
       const Vec3 c{piles_[p].x, piles_[p].y, 0.0};
       const Vec3 ac = c - flat(a.sole);
       const double u = ab2 > 0.0 ? std::clamp(dot(ac, ab) / ab2, 0.0, 1.0) : 0.0;
-      const double reach = piles_[p].radius + half_diag + 0.05;
+      const double reach = under_sole(p);
       if (length(ac - u * ab) > reach) continue;
       w.corridor.push_back(planner::PileIndex(p));
       w.highest = std::max(w.highest, piles_[p].height);
@@ -1059,13 +1060,25 @@ void Performance::build_swings() {
                                                                             : kSwingDropHigh;
     w.apex = (w.corridor.empty() ? w.highest + kOwnLift : w.highest + kClearance) +
              kLiftExtra * rhythm_.exaggeration;
+    auto phase_at = [](double h) { return kTravelBegin + kTravelSpan * smooth5_inverse(h); };
+    const double span = std::sqrt(ab2);
+    if (w.corridor.empty() && span > 0.0) {
+      // Nothing between: the sole is at the apex only while it is over the higher plate. On a
+      // step down it starts down once it has left its own plate (the apex held until 0.65
+      // lifted the hip over the lower support foot, and the bounds' conflict threw the pelvis
+      // 0.39 m sideways: grid seed 6, docs/anim.md, "Swing"); on a step up it is still rising
+      // until it comes over the plate it goes to.
+      const double leave = under_sole(a.pile) / span, arrive = 1.0 - under_sole(b.pile) / span;
+      if (w.sole_to.z < w.sole_from.z - kStepDown && leave < 1.0)
+        w.fall_begin = std::clamp(phase_at(leave), 0.5, w.fall_begin);
+      if (w.sole_to.z > w.sole_from.z + kStepDown && arrive > 0.0)
+        w.rise_end = std::clamp(phase_at(arrive), w.rise_end, 0.5);
+    }
     // The sole is up at the apex before it reaches the first corridor plate and stays there
     // until it has left the last one.
     if (!w.corridor.empty()) {
-      w.rise_end =
-          std::clamp(kTravelBegin + kTravelSpan * smooth5_inverse(h_first), kRiseMin, w.rise_end);
-      w.fall_begin = std::clamp(kTravelBegin + kTravelSpan * smooth5_inverse(h_last), w.fall_begin,
-                                1.0 - kRiseMin);
+      w.rise_end = std::clamp(phase_at(h_first), kRiseMin, w.rise_end);
+      w.fall_begin = std::clamp(phase_at(h_last), w.fall_begin, 1.0 - kRiseMin);
     }
     swings_.push_back(std::move(w));
   }

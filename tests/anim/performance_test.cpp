@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -192,6 +193,46 @@ TEST(Performance, ASwingingFootStaysFurtherUnderTheHipOnAStepDown) {
       EXPECT_GE(under, w.drop * p.feet[0].relax * leg - 1e-3) << "t " << t;
     }
     EXPECT_GT(swinging, 10);
+  }
+}
+
+// With no pile between, the sole is at the apex only while it is over the higher plate: on a
+// step down it is on its way down as soon as it has left its own plate, and on a step up it is
+// still rising until it comes over the plate it goes to (docs/anim.md, "Swing").
+TEST(Performance, ASteppingFootIsAtTheApexOnlyOverTheHigherPlate) {
+  for (const double height : {0.7, 1.3}) {
+    Piles piles = stance_piles(0.5);
+    piles.push_back({1.8, 0.25, height});  // 4: where the head-left foot goes
+    const Performance perf(piles, {{{0, 1, 2, 3}}, {{4, 1, 2, 3}}});
+    ASSERT_EQ(perf.swings().size(), 1u);
+    const Swing& w = perf.swings()[0];
+    ASSERT_TRUE(w.corridor.empty());
+    const bool down = height < 1.0;
+    const Skeleton& s = perf.skeleton(kHeadDancer);
+    const Pile& higher = piles[down ? 0 : 4];
+    const double off_plate = higher.radius + 0.5 * std::hypot(s.foot_length(), s.foot_width()) +
+                             0.05;  // the sole's disc no longer over the plate's
+    int checked = 0;
+    double previous = -1.0;
+    for (double t = w.t_lift; t <= w.t_land; t += 1.0 / 960.0) {
+      const FootState f = perf.foot_at(0, t);
+      if (f.planted) continue;
+      const bool over = std::hypot(f.sole.x - higher.x, f.sole.y - higher.y) <= off_plate;
+      if (!over && previous >= 0.0) {
+        ++checked;
+        if (down)
+          EXPECT_LT(f.sole.z, previous) << "t " << t << ": held up past its own plate";
+        else
+          EXPECT_GT(f.sole.z, previous) << "t " << t << ": up before the plate it goes to";
+      }
+      if (down || !over) previous = f.sole.z;
+      if (!down && over) break;
+    }
+    EXPECT_GT(checked, 50) << "height " << height;
+    const QualityReport r = measure_quality(perf);
+    EXPECT_LE(r.penetration_mm, 1e-6);
+    EXPECT_EQ(r.limit_violations, 0);
+    EXPECT_EQ(r.ik_failures, 0);
   }
 }
 

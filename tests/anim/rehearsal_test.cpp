@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "anim/performance.h"
 #include "anim/quality.h"
@@ -144,27 +146,60 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   expect_search_rebuilds(r);
 }
 
+// The steps of a performance with samples off the waist, at the rehearsal's rate, with the most
+// samples first.
+std::vector<StepFaults> steps_off_the_waist(const Performance& perf, double rate) {
+  std::vector<StepFaults> off;
+  std::size_t step = 0;
+  for (int i = 0; i <= int(perf.duration() * rate); ++i) {
+    const double t = i / rate;
+    while (step + 1 < perf.steps() && perf.step_begin(step + 1) <= t)
+      ++step;
+    if (!QualityReport::hands_off_waist(perf.pose_at(t))) continue;
+    if (off.empty() || off.back().step != step) off.push_back({step, 0});
+    ++off.back().samples;
+  }
+  std::stable_sort(off.begin(), off.end(),
+                   [](const StepFaults& a, const StepFaults& b) { return a.samples > b.samples; });
+  return off;
+}
+
 // Competition seed 12, a shot file's costs: the head dancer crosses half a metre below its
-// partner, and no way across goes round every step with the hands off the waist. The grip
-// round then goes round the step with the most of them alone, and the rounds go on: 3 rounds
-// instead of 1 (measured; they find no plan with fewer samples off the waist, 144, so the clean
-// plan stays. Before the swinging leg's lower bounds they went 208 -> 159 in 4 rounds).
-TEST(Rehearsal, GripRoundsGoRoundTheWorstStepWhenNoPathAvoidsThemAll) {
+// partner, and no way across goes round every step of the clean plan with the hands off the
+// waist, nor round the one with the most of them alone. So the grip rounds stop after the first
+// and the clean plan stays. (Before a stepping foot came down once it had left its own plate,
+// the plan round the worst step alone was found and the rounds went on to 4; no other layout of
+// competition seeds 1-60, grid 1-60 or quincunx 1-40 takes that branch now but competition 24,
+// whose plan round the worst step alone is not found either: measured.)
+TEST(Rehearsal, GripRoundsStopWhenNoPathGoesRoundEvenTheWorstStep) {
   const Rehearsed clean =
       rehearsed_for_shot(planner::LayoutKind::kCompetition, 12, without_grip_rounds());
   ASSERT_EQ(clean.own.status, planner::PlanStatus::kFound);
   ASSERT_EQ(clean.rehearsal.faulty_samples, 0);
   ASSERT_GT(clean.rehearsal.off_waist_samples, 0);
   const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kCompetition, 12);
-  EXPECT_GT(r.rehearsal.grip_rounds, 1);
+  EXPECT_EQ(r.rehearsal.grip_rounds, 1);
   EXPECT_EQ(r.rehearsal.faulty_samples, 0);
-  EXPECT_LE(r.rehearsal.off_waist_samples, clean.rehearsal.off_waist_samples);
+  EXPECT_EQ(r.rehearsal.off_waist_samples, clean.rehearsal.off_waist_samples);
+  EXPECT_EQ(r.rehearsal.plan.configurations, clean.rehearsal.plan.configurations);
+
   const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
-  EXPECT_EQ(plan.front(), r.layout.start);
-  EXPECT_EQ(plan.back(), r.layout.goal);
-  EXPECT_TRUE(rehearsal_faults(r.layout.piles, plan, {}, 96.0).empty());
-  const QualityReport kept = measure_quality(Performance(r.layout.piles, plan));
-  EXPECT_NEAR(r.rehearsal.off_waist_samples, samples_off_the_waist(kept), 1);
+  const std::vector<StepFaults> off =
+      steps_off_the_waist(Performance(r.layout.piles, plan, {}, r.rehearsal.search), 96.0);
+  ASSERT_FALSE(off.empty());
+  int samples = 0;
+  std::vector<planner::Step> all = r.rehearsal.avoided, worst = r.rehearsal.avoided;
+  for (const StepFaults& f : off) {
+    samples += f.samples;
+    all.push_back({plan[f.step], plan[f.step + 1]});
+  }
+  worst.push_back({plan[off.front().step], plan[off.front().step + 1]});
+  EXPECT_EQ(samples, r.rehearsal.off_waist_samples);
+  planner::Planner planner(r.layout.piles, shot::shot_limits(), shot::shot_costs());
+  EXPECT_NE(planner.plan(r.layout.start, r.layout.goal, {}, all).status,
+            planner::PlanStatus::kFound);
+  EXPECT_NE(planner.plan(r.layout.start, r.layout.goal, {}, worst).status,
+            planner::PlanStatus::kFound);
   expect_search_rebuilds(r);
 }
 
