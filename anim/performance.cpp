@@ -251,6 +251,12 @@ constexpr double kSwingDrop = 0.40;
 constexpr double kSwingDropHigh = 0.50;
 constexpr double kStepDown = 0.10;  // metres down that make a step a step down
 constexpr double kLegSoft = 0.03;   // metres
+// Where the bounds conflict, the pelvis moves horizontally by this share of the conflict per
+// round; reach wins the rest. The whole conflict threw a pelvis up to 0.3 m sideways in one
+// step (a pop of up to 119,000 m/s^3) and pulled the waist out of the tail dancer's hands;
+// 0.25 keeps the hands on the waist in every rehearsed plan of seeds 1-12 (docs/anim.md,
+// "Pelvis constraint").
+constexpr double kConflictShare = 0.25;
 // Returns the height the pelvis may still sink to (a crouch): min(z_near, z_far - w) - w, so that
 // smax(z, it) = z where the constraint left the pelvis.
 double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sole,
@@ -269,8 +275,8 @@ double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3,
     if (excess > 0.0 && r > 1e-9) k.pelvis += (excess / r) * dxy;
   }
   // Where the bounds conflict (a high free foot over a low support foot), the pelvis moves
-  // horizontally away from the nearer-bound ankle, towards the other, by the conflict: two
-  // fixed rounds.
+  // horizontally away from the nearer-bound ankle, towards the other, by kConflictShare of the
+  // conflict: two fixed rounds.
   double z_far = kInf, z_near = -kInf;
   for (int round = 0; round < 3; ++round) {
     std::array<double, 2> zf{}, zn{};
@@ -288,7 +294,8 @@ double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3,
     for (int side = 0; side < 2; ++side) {
       const double conflict = smooth_max(zn[side] - z_far, 0.0, kLegSoft);
       if (conflict > 0.0)
-        k.pelvis += conflict * normalize(flat(ankle[1 - side] - ankle[side]), {0.0, 0.0, 0.0});
+        k.pelvis += kConflictShare * conflict *
+                    normalize(flat(ankle[1 - side] - ankle[side]), {0.0, 0.0, 0.0});
     }
   }
   k.pelvis.z = smooth_min(smooth_max(k.pelvis.z, z_near, kLegSoft), z_far, kLegSoft);

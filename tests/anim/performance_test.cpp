@@ -236,6 +236,47 @@ TEST(Performance, ASteppingFootIsAtTheApexOnlyOverTheHigherPlate) {
   }
 }
 
+// A free foot high over a lower support foot asks for a hip higher than the support leg
+// reaches: the pelvis takes a quarter of that conflict sideways, towards the support foot, and
+// reach wins the rest, so it keeps near the way between its keys (the whole conflict threw it
+// 0.30 m out in the first step and 0.23 m in the second; docs/anim.md, "Pelvis constraint").
+TEST(Performance, APelvisDoesNotLurchWhereTheLegsBoundsConflict) {
+  struct Case {
+    const char* name;
+    Piles piles;
+    Configuration to;
+  };
+  const Case cases[] = {
+      {"head dancer, sideways down from a high plate to beside a low support foot",
+       {{1.1, 0.25, 1.3}, {1.1, -0.45, 0.9}, {0.0, 0.25, 1.0}, {0.0, -0.25, 1.0}, {1.2, -0.2, 1.0}},
+       {{4, 1, 2, 3}}},
+      {"tail dancer, forwards up from beside a low support foot",
+       {{1.1, 0.25, 1.0}, {1.1, -0.25, 1.0}, {0.0, 0.25, 0.9}, {0.0, -0.25, 0.9}, {0.5, -0.3, 1.3}},
+       {{0, 1, 2, 4}}},
+  };
+  for (const Case& c : cases) {
+    const Performance perf(c.piles, {{{0, 1, 2, 3}}, c.to});
+    ASSERT_EQ(perf.swings().size(), 1u);
+    const Swing& w = perf.swings()[0];
+    const int d = dancer_of_leg(w.leg);
+    const Vec3 a = perf.key(0, d).pelvis, b = perf.key(1, d).pelvis;
+    const double ab_x = b.x - a.x, ab_y = b.y - a.y, ab2 = ab_x * ab_x + ab_y * ab_y;
+    ASSERT_GT(ab2, 0.0) << c.name;
+    double out = 0.0;  // horizontal distance from the segment between the keys' pelvises
+    for (double t = w.t_lift; t <= w.t_land; t += 1.0 / 480.0) {
+      const Vec3 p = perf.pose_at(t).pose[d].root;
+      const double u = std::clamp(((p.x - a.x) * ab_x + (p.y - a.y) * ab_y) / ab2, 0.0, 1.0);
+      out = std::max(out, std::hypot(p.x - a.x - u * ab_x, p.y - a.y - u * ab_y));
+    }
+    EXPECT_LT(out, 0.10) << c.name;
+    const QualityReport r = measure_quality(perf);
+    EXPECT_EQ(r.limit_violations, 0) << c.name << " worst " << r.worst_limit_dof;
+    EXPECT_EQ(r.ik_failures, 0) << c.name;
+    EXPECT_LE(r.penetration_mm, 1e-6) << c.name;
+    EXPECT_LE(r.max_joint_jerk, QualityReport::kPopJerk) << c.name;
+  }
+}
+
 TEST(Performance, PelvisIsLowerForWiderFeetAndStancesAreNamed) {
   const std::vector<Configuration> still{{{0, 1, 2, 3}}};
   const Performance narrow(stance_piles(0.5), still), wide(stance_piles(0.9), still);

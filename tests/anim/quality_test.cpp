@@ -106,9 +106,10 @@ TEST(Quality, GripReachesTheWaist) {
 
 // What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
 // every bar, no pop, and the hands on the waist far more often than on the paper's plans (about
-// 6 % of the samples off the waist there; docs/anim.md, "Status"). Measured: 0.018 % over the
-// 24 plans, at most 0.44 % in one, at most 0.073 % per kind (0.073, 1.2 and 0.19 % before a
-// stepping foot came down once it had left its own plate; 0.13, 2.4 and 0.40 % before the
+// 6 % of the samples off the waist there; docs/anim.md, "Status"). Measured: none of the 24
+// plans has a sample off the waist (0.018, 0.44 and 0.073 % before the pelvis took only a
+// quarter of the legs' bounds' conflict sideways; 0.073, 1.2 and 0.19 % before a stepping foot
+// came down once it had left its own plate; 0.13, 2.4 and 0.40 % before the
 // ankle's roll guard and the key search's check; 0.13, 1.8 and 0.29 % before the
 // swinging leg's lower bounds; 0.32, 3.9 and 0.64 % before the tail dancer's wider key grid where
 // the hands stop short; 0.6, 6.3 and 1.5 % before the generated fields were crossable connected;
@@ -135,10 +136,10 @@ TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
     EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
     EXPECT_EQ(r.sole_outside_plate, 0) << c.name;
     EXPECT_LE(r.max_joint_jerk, QualityReport::kPopJerk) << c.name;
-    EXPECT_LE(r.grip_off_fraction, 0.010) << c.name;
+    EXPECT_LE(r.grip_off_fraction, 0.005) << c.name;
     off += r.grip_off_fraction / 6.0;
   }
-  EXPECT_LE(off, 0.0015) << "mean share of samples with the hands off the waist";
+  EXPECT_LE(off, 0.0005) << "mean share of samples with the hands off the waist";
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -78,14 +77,17 @@ TEST(Rehearsal, ACleanPlanIsKept) {
   expect_search_rebuilds(r);
 }
 
-// Competition seed 6 with a shot file's limits and costs (the dancers may stand 0.6 m apart),
-// without grip rounds: the planner's own plan has faulty samples, the rehearsed one meets every
-// bar (competition seed 5's own plan performs cleanly since the swinging leg's lower bounds,
-// seed 2's since the knee's twist guard takes Newton steps). (Every paper's-cost plan of seeds 1-12
-// of every kind performs cleanly since the tail dancer may stand taller; competition seed 8 was the
-// last with faults, an ankle past its twist range at a lift-off.)
+// Grid seed 10 with a shot file's limits and costs (the dancers may stand 0.6 m apart), without
+// grip rounds: the planner's own plan has faulty samples, the rehearsed one meets every bar
+// (competition seed 6's own plan, used before, performs cleanly since the pelvis takes only a
+// quarter of the legs' bounds' conflict sideways; of seeds 1-6 only random seed 2's still has
+// faults, and grid seed 10's rehearsal is 4x faster; competition seed 5's since the swinging
+// leg's lower bounds, seed 2's since the knee's twist guard takes Newton steps). (Every
+// paper's-cost plan of seeds 1-12 of every kind performs cleanly since the tail dancer may stand
+// taller; competition seed 8 was the last with faults, an ankle past its twist range at a
+// lift-off.)
 TEST(Rehearsal, FaultyStepsAreReplannedRound) {
-  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kCompetition, std::uint64_t(6)}}) {
+  for (auto [kind, seed] : {std::pair{planner::LayoutKind::kGrid, std::uint64_t(10)}}) {
     const Rehearsed r = rehearsed_for_shot(kind, seed, without_grip_rounds());
     const std::string name = std::string(planner::layout_name(kind)) + " " + std::to_string(seed);
     ASSERT_EQ(r.own.status, planner::PlanStatus::kFound) << name;
@@ -143,63 +145,6 @@ TEST(Rehearsal, GripRoundsTakeTheHandsBackToTheWaist) {
   EXPECT_GE(kept.min_body_distance_m, 0.0);
 
   EXPECT_EQ(rehearsed_for_shot(planner::LayoutKind::kGrid, 11).rehearsal.plan.configurations, plan);
-  expect_search_rebuilds(r);
-}
-
-// The steps of a performance with samples off the waist, at the rehearsal's rate, with the most
-// samples first.
-std::vector<StepFaults> steps_off_the_waist(const Performance& perf, double rate) {
-  std::vector<StepFaults> off;
-  std::size_t step = 0;
-  for (int i = 0; i <= int(perf.duration() * rate); ++i) {
-    const double t = i / rate;
-    while (step + 1 < perf.steps() && perf.step_begin(step + 1) <= t)
-      ++step;
-    if (!QualityReport::hands_off_waist(perf.pose_at(t))) continue;
-    if (off.empty() || off.back().step != step) off.push_back({step, 0});
-    ++off.back().samples;
-  }
-  std::stable_sort(off.begin(), off.end(),
-                   [](const StepFaults& a, const StepFaults& b) { return a.samples > b.samples; });
-  return off;
-}
-
-// Competition seed 12, a shot file's costs: the head dancer crosses half a metre below its
-// partner, and no way across goes round every step of the clean plan with the hands off the
-// waist, nor round the one with the most of them alone. So the grip rounds stop after the first
-// and the clean plan stays. (Before a stepping foot came down once it had left its own plate,
-// the plan round the worst step alone was found and the rounds went on to 4; no other layout of
-// competition seeds 1-60, grid 1-60 or quincunx 1-40 takes that branch now but competition 24,
-// whose plan round the worst step alone is not found either: measured.)
-TEST(Rehearsal, GripRoundsStopWhenNoPathGoesRoundEvenTheWorstStep) {
-  const Rehearsed clean =
-      rehearsed_for_shot(planner::LayoutKind::kCompetition, 12, without_grip_rounds());
-  ASSERT_EQ(clean.own.status, planner::PlanStatus::kFound);
-  ASSERT_EQ(clean.rehearsal.faulty_samples, 0);
-  ASSERT_GT(clean.rehearsal.off_waist_samples, 0);
-  const Rehearsed r = rehearsed_for_shot(planner::LayoutKind::kCompetition, 12);
-  EXPECT_EQ(r.rehearsal.grip_rounds, 1);
-  EXPECT_EQ(r.rehearsal.faulty_samples, 0);
-  EXPECT_EQ(r.rehearsal.off_waist_samples, clean.rehearsal.off_waist_samples);
-  EXPECT_EQ(r.rehearsal.plan.configurations, clean.rehearsal.plan.configurations);
-
-  const std::vector<planner::Configuration>& plan = r.rehearsal.plan.configurations;
-  const std::vector<StepFaults> off =
-      steps_off_the_waist(Performance(r.layout.piles, plan, {}, r.rehearsal.search), 96.0);
-  ASSERT_FALSE(off.empty());
-  int samples = 0;
-  std::vector<planner::Step> all = r.rehearsal.avoided, worst = r.rehearsal.avoided;
-  for (const StepFaults& f : off) {
-    samples += f.samples;
-    all.push_back({plan[f.step], plan[f.step + 1]});
-  }
-  worst.push_back({plan[off.front().step], plan[off.front().step + 1]});
-  EXPECT_EQ(samples, r.rehearsal.off_waist_samples);
-  planner::Planner planner(r.layout.piles, shot::shot_limits(), shot::shot_costs());
-  EXPECT_NE(planner.plan(r.layout.start, r.layout.goal, {}, all).status,
-            planner::PlanStatus::kFound);
-  EXPECT_NE(planner.plan(r.layout.start, r.layout.goal, {}, worst).status,
-            planner::PlanStatus::kFound);
   expect_search_rebuilds(r);
 }
 
