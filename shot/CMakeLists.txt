@@ -1,5 +1,6 @@
 # Reading shot files into the stages' inputs (JSON with line numbers for every error).
 add_library(liondance_shot
+  field_reader.cpp
   json_source.cpp
   look.cpp
   shot.cpp

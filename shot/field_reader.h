@@ -1,11 +1,15 @@
 #pragma once
-// Typed access to the line-annotated JSON tree, every failure a ShotError naming the file, the
-// JSON pointer and the line. Internal to the shot library (shot.cpp, shot_look.cpp).
+// Typed access to the line-annotated JSON tree, every failure a ShotProblem naming the JSON
+// pointer and the line. A failed field is recorded and reading goes on with the next one, so
+// that one reading reports every problem of a file. Internal to the shot library (shot.cpp,
+// look.cpp).
 
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "planner/text.h"
 #include "shot/json_source.h"
@@ -13,14 +17,76 @@
 
 namespace liondance::shot::detail {
 
+// The problems found so far. Beyond kMaxKept only the count grows: the message shows 20.
+class Problems {
+ public:
+  static constexpr std::size_t kMaxKept = 10000;
+
+  void add(const ShotProblem& p) {
+    ++total_;
+    if (list_.size() < kMaxKept) list_.push_back(p);
+  }
+  bool empty() const { return total_ == 0; }
+  std::size_t total() const { return total_; }
+  // The ShotError for everything found, problems in the order of their lines.
+  [[noreturn]] void raise(const std::string& file) const;
+
+ private:
+  std::vector<ShotProblem> list_;
+  std::size_t total_ = 0;
+};
+
+// The known name closest to `name` by edit distance (adjacent transpositions count one,
+// letters' case is ignored) when it is close enough to be a likely misspelling, or a known
+// name that is `name` plus a unit suffix ("azimuth" -> "azimuth_degrees"); "" when none is.
+std::string closest_name(std::string_view name, const std::vector<std::string_view>& known);
+
+// `unknown <what> "name" (did you mean "x"?)`, or with the known names listed when none is
+// close.
+std::string unknown_name_problem(const char* what, std::string_view name,
+                                 const std::vector<std::string_view>& known);
+
 class FieldReader {
  public:
   using Kind = JsonValue::Kind;
-  explicit FieldReader(const std::string& file) : file_(file) {}
+  FieldReader(const std::string& file, Problems& problems) : file_(file), problems_(problems) {}
 
+  // Ends the reading of the current field: attempt() records the problem.
   [[noreturn]] void fail(const std::string& pointer, int line, const std::string& problem) const {
     throw ShotError(file_, pointer, line, problem);
   }
+
+  // Records a problem without ending the current field.
+  void report(const std::string& pointer, int line, const std::string& problem) const {
+    problems_.add({pointer, line, problem});
+  }
+
+  // Runs `read`; a problem it fails with is recorded. False when it failed.
+  template <typename F>
+  bool attempt(F&& read) const {
+    try {
+      read();
+      return true;
+    } catch (const ShotError& e) {
+      for (const ShotProblem& p : e.problems())
+        problems_.add(p);
+      return false;
+    }
+  }
+
+  // read(value, pointer) for the member `key` of `object` when it is there. False only when
+  // it is there and could not be read.
+  template <typename F>
+  bool field(const JsonValue& object, const std::string& pointer, std::string_view key,
+             F&& read) const {
+    const JsonValue* x = object.find(key);
+    if (!x) return true;
+    const std::string at = pointer_append(pointer, key);
+    return attempt([&] { read(*x, at); });
+  }
+
+  bool failed_any() const { return !problems_.empty(); }
+  std::size_t problem_count() const { return problems_.total(); }
 
   void expect(const JsonValue& v, Kind kind, const std::string& pointer) const {
     if (v.kind != kind)
@@ -84,32 +150,30 @@ class FieldReader {
     return v.text;
   }
 
-  std::array<double, 3> vec3(const JsonValue& v, const std::string& pointer) const {
+  // Three numbers, each in [lo, hi].
+  std::array<double, 3> vec3(const JsonValue& v, const std::string& pointer, double lo,
+                             double hi) const {
     expect(v, Kind::kArray, pointer);
     if (v.elements.size() != 3)
       fail(pointer, v.line,
            "expected 3 numbers, got " + std::to_string(v.elements.size()) + " elements");
     std::array<double, 3> out;
     for (std::size_t i = 0; i < 3; ++i)
-      out[i] = finite_number(v.elements[i], pointer_append(pointer, i));
+      out[i] = number_in(v.elements[i], pointer_append(pointer, i), lo, hi);
     return out;
   }
 
-  // Fields of `object` not in `known`: an error, so that a misspelt key is not silently a
-  // default (the shot's top level allows extra fields; its sections do not).
-  template <std::size_t N>
+  // Records every field of `object` not in `known`, with the closest known name, so that a
+  // misspelt key is never silently a default.
   void only(const JsonValue& object, const std::string& pointer,
-            const std::array<std::string_view, N>& known) const {
+            const std::vector<std::string_view>& known) const {
     for (std::size_t i = 0; i < object.keys.size(); ++i) {
       bool ok = false;
       for (std::string_view k : known)
         ok = ok || object.keys[i] == k;
-      if (ok) continue;
-      std::string list;
-      for (std::string_view k : known)
-        list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(pointer_append(pointer, object.keys[i]), object.elements[i].line,
-           "unknown field \"" + object.keys[i] + "\" (known: " + list + ")");
+      if (!ok)
+        report(pointer_append(pointer, object.keys[i]), object.elements[i].line,
+               unknown_name_problem("field", object.keys[i], known));
     }
   }
 
@@ -119,6 +183,7 @@ class FieldReader {
 
  private:
   const std::string& file_;
+  Problems& problems_;
 };
 
 }  // namespace liondance::shot::detail

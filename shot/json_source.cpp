@@ -51,8 +51,12 @@ std::string pointer_append(const std::string& pointer, std::size_t index) {
 
 namespace {
 
-// Deep enough for any sane file, shallow enough that recursion cannot overflow the stack.
+// Deep enough for any sane file (a shot nests 5 levels), shallow enough that recursion cannot
+// overflow the stack, even in a sanitizer's larger frames.
 constexpr int kMaxDepth = 256;
+// Values in one document: 65,535 piles take about 330,000. Bounds the memory a hostile file
+// can make the tree take (a value is about 100 bytes, its text can be 2).
+constexpr std::size_t kMaxValues = 1'000'000;
 
 class Parser {
  public:
@@ -62,10 +66,10 @@ class Parser {
 
   JsonValue parse_document() {
     skip_whitespace();
-    if (at_end()) fail_at_end("", "empty file, expected a JSON value");
-    JsonValue root = parse_value("", 0);
+    if (at_end()) fail_at_end("empty file, expected a JSON value");
+    JsonValue root = parse_value(0);
     skip_whitespace();
-    if (!at_end()) fail("", "unexpected " + describe_here() + " after the end of the JSON value");
+    if (!at_end()) fail("unexpected " + describe_here() + " after the end of the JSON value");
     return root;
   }
 
@@ -86,25 +90,32 @@ class Parser {
     }
   }
 
-  [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
-    throw JsonSyntaxError{line_, pointer, problem};
+  // The JSON pointer of the value being read, built only when it is needed.
+  std::string pointer() const {
+    std::string out;
+    for (const std::string& segment : path_)
+      out += "/" + segment;
+    return out;
+  }
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw JsonSyntaxError{line_, pointer(), problem};
   }
 
   // A trailing comma is the mistake, not the bracket after it: blame the comma's line.
-  [[noreturn]] void fail_on_line(int line, const std::string& pointer,
-                                 const std::string& problem) const {
-    throw JsonSyntaxError{line, pointer, problem};
+  [[noreturn]] void fail_on_line(int line, const std::string& problem) const {
+    throw JsonSyntaxError{line, pointer(), problem};
   }
 
   // At the end of input the useful line is the last one with content, not the empty line
   // after a final newline.
-  [[noreturn]] void fail_at_end(const std::string& pointer, const std::string& problem) const {
+  [[noreturn]] void fail_at_end(const std::string& problem) const {
     int line = 1;
     std::size_t last = text_.find_last_not_of(" \t\r\n");
     if (last != std::string_view::npos)
       for (std::size_t i = 0; i < last; ++i)
         if (text_[i] == '\n') ++line;
-    throw JsonSyntaxError{line, pointer, problem};
+    throw JsonSyntaxError{line, pointer(), problem};
   }
 
   std::string describe_here() const {
@@ -122,38 +133,39 @@ class Parser {
     return s;
   }
 
-  void expect_more(const std::string& pointer, const char* what) const {
-    if (at_end()) fail_at_end(pointer, std::string("unexpected end of file, expected ") + what);
+  void expect_more(const char* what) const {
+    if (at_end()) fail_at_end(std::string("unexpected end of file, expected ") + what);
   }
 
-  JsonValue parse_value(const std::string& pointer, int depth) {
-    expect_more(pointer, "a value");
-    if (depth > kMaxDepth) fail(pointer, "nesting deeper than 256 levels");
+  JsonValue parse_value(int depth) {
+    expect_more("a value");
+    if (depth > kMaxDepth) fail("nesting deeper than 256 levels");
+    if (++values_ > kMaxValues) fail("more than 1000000 values in one file");
     JsonValue v;
     v.line = line_;
     char c = peek();
     if (c == '{') {
-      parse_object(v, pointer, depth);
+      parse_object(v, depth);
     } else if (c == '[') {
-      parse_array(v, pointer, depth);
+      parse_array(v, depth);
     } else if (c == '"') {
       v.kind = JsonValue::Kind::kString;
-      v.text = parse_string(pointer);
+      v.text = parse_string();
     } else if (c == '-' || (c >= '0' && c <= '9')) {
-      parse_number(v, pointer);
+      parse_number(v);
     } else if (c == 't' || c == 'f' || c == 'n' || c == 'N' || c == 'I') {
-      parse_literal(v, pointer);
+      parse_literal(v);
     } else {
-      fail(pointer, "expected a value, got " + describe_here());
+      fail("expected a value, got " + describe_here());
     }
     return v;
   }
 
-  void parse_object(JsonValue& v, const std::string& pointer, int depth) {
+  void parse_object(JsonValue& v, int depth) {
     v.kind = JsonValue::Kind::kObject;
     advance();  // '{'
     skip_whitespace();
-    expect_more(pointer, "a member name or '}'");
+    expect_more("a member name or '}'");
     if (peek() == '}') {
       advance();
       return;
@@ -161,22 +173,23 @@ class Parser {
     int comma_line = line_;
     while (true) {
       skip_whitespace();
-      expect_more(pointer, "a member name");
-      if (peek() == '}') fail_on_line(comma_line, pointer, "trailing comma before '}'");
-      if (peek() != '"') fail(pointer, "expected a member name in quotes, got " + describe_here());
-      std::string key = parse_string(pointer);
-      std::string member = pointer_append(pointer, key);
+      expect_more("a member name");
+      if (peek() == '}') fail_on_line(comma_line, "trailing comma before '}'");
+      if (peek() != '"') fail("expected a member name in quotes, got " + describe_here());
+      std::string key = parse_string();
+      path_.push_back(pointer_append("", key).substr(1));
       for (const std::string& k : v.keys)
-        if (k == key) fail(member, "duplicate member \"" + key + "\"");
+        if (k == key) fail("duplicate member \"" + key + "\"");
       skip_whitespace();
-      expect_more(member, "':'");
-      if (peek() != ':') fail(member, "expected ':' after the member name, got " + describe_here());
+      expect_more("':'");
+      if (peek() != ':') fail("expected ':' after the member name, got " + describe_here());
       advance();
       skip_whitespace();
-      v.elements.push_back(parse_value(member, depth + 1));
+      v.elements.push_back(parse_value(depth + 1));
       v.keys.push_back(std::move(key));
+      path_.pop_back();
       skip_whitespace();
-      expect_more(pointer, "',' or '}'");
+      expect_more("',' or '}'");
       if (peek() == ',') {
         comma_line = line_;
         advance();
@@ -186,15 +199,15 @@ class Parser {
         advance();
         return;
       }
-      fail(pointer, "expected ',' or '}' after a member, got " + describe_here());
+      fail("expected ',' or '}' after a member, got " + describe_here());
     }
   }
 
-  void parse_array(JsonValue& v, const std::string& pointer, int depth) {
+  void parse_array(JsonValue& v, int depth) {
     v.kind = JsonValue::Kind::kArray;
     advance();  // '['
     skip_whitespace();
-    expect_more(pointer, "a value or ']'");
+    expect_more("a value or ']'");
     if (peek() == ']') {
       advance();
       return;
@@ -202,11 +215,13 @@ class Parser {
     int comma_line = line_;
     while (true) {
       skip_whitespace();
-      expect_more(pointer, "a value");
-      if (peek() == ']') fail_on_line(comma_line, pointer, "trailing comma before ']'");
-      v.elements.push_back(parse_value(pointer_append(pointer, v.elements.size()), depth + 1));
+      expect_more("a value");
+      if (peek() == ']') fail_on_line(comma_line, "trailing comma before ']'");
+      path_.push_back(std::to_string(v.elements.size()));
+      v.elements.push_back(parse_value(depth + 1));
+      path_.pop_back();
       skip_whitespace();
-      expect_more(pointer, "',' or ']'");
+      expect_more("',' or ']'");
       if (peek() == ',') {
         comma_line = line_;
         advance();
@@ -216,11 +231,11 @@ class Parser {
         advance();
         return;
       }
-      fail(pointer, "expected ',' or ']' after an element, got " + describe_here());
+      fail("expected ',' or ']' after an element, got " + describe_here());
     }
   }
 
-  void parse_literal(JsonValue& v, const std::string& pointer) {
+  void parse_literal(JsonValue& v) {
     std::size_t start = pos_;
     while (!at_end() && ((peek() >= 'a' && peek() <= 'z') || (peek() >= 'A' && peek() <= 'Z')))
       ++pos_;  // letters only: no newline to count
@@ -232,14 +247,14 @@ class Parser {
       v.kind = JsonValue::Kind::kNull;
     } else if (word == "NaN" || word == "Infinity") {
       pos_ = start;
-      fail(pointer, "JSON has no " + std::string(word) + "; write a finite number");
+      fail("JSON has no " + std::string(word) + "; write a finite number");
     } else {
       pos_ = start;
-      fail(pointer, "expected a value, got '" + std::string(word) + "'");
+      fail("expected a value, got '" + std::string(word) + "'");
     }
   }
 
-  void parse_number(JsonValue& v, const std::string& pointer) {
+  void parse_number(JsonValue& v) {
     std::size_t start = pos_;
     auto digits = [&] {
       std::size_t from = pos_;
@@ -250,11 +265,12 @@ class Parser {
     constexpr auto npos = std::string_view::npos;
     auto bad = [&](const char* why) {
       std::size_t end = pos_;
-      while (end < text_.size() && std::string_view(" \t\r\n,]}").find(text_[end]) == npos)
+      // At most 40 characters of it: enough to recognise it in the file.
+      while (end < text_.size() && end - start < 40 &&
+             std::string_view(" \t\r\n,]}").find(text_[end]) == npos)
         ++end;
       pos_ = start;
-      fail(pointer,
-           "invalid number '" + std::string(text_.substr(start, end - start)) + "': " + why);
+      fail("invalid number '" + std::string(text_.substr(start, end - start)) + "': " + why);
     };
     if (peek() == '-') ++pos_;
     if (at_end() || !(peek() >= '0' && peek() <= '9')) bad("expected a digit");
@@ -319,10 +335,10 @@ class Parser {
     return leading + exponent;
   }
 
-  unsigned parse_hex4(const std::string& pointer) {
+  unsigned parse_hex4() {
     unsigned value = 0;
     for (int k = 0; k < 4; ++k) {
-      if (at_end()) fail_at_end(pointer, "unexpected end of file in a \\u escape");
+      if (at_end()) fail_at_end("unexpected end of file in a \\u escape");
       char c = peek();
       unsigned digit;
       if (c >= '0' && c <= '9')
@@ -332,7 +348,7 @@ class Parser {
       else if (c >= 'A' && c <= 'F')
         digit = unsigned(c - 'A' + 10);
       else
-        fail(pointer, "expected 4 hex digits after \\u, got " + describe_here());
+        fail("expected 4 hex digits after \\u, got " + describe_here());
       value = value * 16 + digit;
       ++pos_;
     }
@@ -357,26 +373,26 @@ class Parser {
     }
   }
 
-  std::string parse_string(const std::string& pointer) {
+  std::string parse_string() {
     advance();  // opening quote
     std::string out;
     while (true) {
-      if (at_end()) fail_at_end(pointer, "unexpected end of file inside a string");
+      if (at_end()) fail_at_end("unexpected end of file inside a string");
       char c = peek();
       if (c == '"') {
         advance();
         return out;
       }
       if (static_cast<unsigned char>(c) < 0x20)
-        fail(pointer, c == '\n' ? "unterminated string (a newline inside quotes)"
-                                : "control character " + describe_here() + " inside a string");
+        fail(c == '\n' ? "unterminated string (a newline inside quotes)"
+                       : "control character " + describe_here() + " inside a string");
       if (c != '\\') {
         out += c;
         ++pos_;
         continue;
       }
       ++pos_;
-      if (at_end()) fail_at_end(pointer, "unexpected end of file in an escape");
+      if (at_end()) fail_at_end("unexpected end of file in an escape");
       char e = peek();
       ++pos_;
       switch (e) {
@@ -401,22 +417,22 @@ class Parser {
           out += '\t';
           break;
         case 'u': {
-          std::uint32_t cp = parse_hex4(pointer);
+          std::uint32_t cp = parse_hex4();
           if (cp >= 0xD800 && cp <= 0xDBFF) {
-            if (text_.substr(pos_, 2) != "\\u") fail(pointer, "unpaired UTF-16 surrogate");
+            if (text_.substr(pos_, 2) != "\\u") fail("unpaired UTF-16 surrogate");
             pos_ += 2;
-            std::uint32_t low = parse_hex4(pointer);
-            if (low < 0xDC00 || low > 0xDFFF) fail(pointer, "unpaired UTF-16 surrogate");
+            std::uint32_t low = parse_hex4();
+            if (low < 0xDC00 || low > 0xDFFF) fail("unpaired UTF-16 surrogate");
             cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
           } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
-            fail(pointer, "unpaired UTF-16 surrogate");
+            fail("unpaired UTF-16 surrogate");
           }
           append_utf8(out, cp);
           break;
         }
         default:
           --pos_;
-          fail(pointer, "invalid escape '\\" + std::string(1, e) + "' in a string");
+          fail("invalid escape '\\" + std::string(1, e) + "' in a string");
       }
     }
   }
@@ -424,6 +440,8 @@ class Parser {
   std::string_view text_;
   std::size_t pos_ = 0;
   int line_ = 1;
+  std::vector<std::string> path_;  // escaped pointer segments of the value being read
+  std::size_t values_ = 0;
 };
 
 }  // namespace

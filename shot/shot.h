@@ -1,8 +1,8 @@
 #pragma once
 // The shot file: what a user writes, read into the value structs each stage takes.
 // Sections: piles or layout, lion (planner, rhythm, characters), fps, camera, lighting, render,
-// output (docs/shot.md, scenes/shot.schema.json). Unknown top-level fields are allowed;
-// unknown fields inside camera, lighting, render and output are errors.
+// output (docs/shot.md, scenes/shot.schema.json). An unknown field anywhere is an error (with
+// the closest known name); the top level also takes "$schema" and "description" (strings).
 
 #include <array>
 #include <cstdint>
@@ -19,20 +19,37 @@
 
 namespace liondance::shot {
 
-// A bad shot file: names the file, the JSON path of the field (RFC 6901 pointer, e.g.
-// "/lion/limits/max_step") and, where known, the line (1-based; 0 when unknown).
+// One thing wrong with a shot file: the JSON path of the field (RFC 6901 pointer, e.g.
+// "/lion/limits/max_step"), its line (1-based; 0 when unknown) and what is wrong.
+struct ShotProblem {
+  std::string pointer;
+  int line = 0;
+  std::string problem;
+};
+
+// A bad shot file: names the file and every problem found in one reading (the first
+// kMaxReportedProblems of them, in the order of their lines), one a line as
+// "file:line: /pointer: problem", then "(and N more)". The accessors other than problems()
+// describe the first problem.
 class ShotError : public std::runtime_error {
  public:
+  static constexpr std::size_t kMaxReportedProblems = 20;
+
   ShotError(std::string file, std::string pointer, int line, const std::string& problem);
+  // `problems` holds at least one; `total` counts those left out too (at least problems.size()).
+  ShotError(std::string file, std::vector<ShotProblem> problems, std::size_t total);
 
   const std::string& file() const { return file_; }
-  const std::string& pointer() const { return pointer_; }
-  int line() const { return line_; }
-  const std::string& problem() const { return problem_; }
+  const std::string& pointer() const { return problems_.front().pointer; }
+  int line() const { return problems_.front().line; }
+  const std::string& problem() const { return problems_.front().problem; }
+  const std::vector<ShotProblem>& problems() const { return problems_; }
+  std::size_t total() const { return total_; }  // problems found, reported or not
 
  private:
-  std::string file_, pointer_, problem_;
-  int line_;
+  std::string file_;
+  std::vector<ShotProblem> problems_;
+  std::size_t total_;
 };
 
 // What shot files plan with where the planner library's defaults suit the paper's planner but
@@ -196,6 +213,9 @@ struct Shot {
 // What is wrong with an output pattern (no run of '#' for the frame number, not .exr), or ""
 // when it is usable. The shot reader and command-line overrides both ask this.
 std::string output_pattern_problem(const std::string& pattern);
+
+// The largest shot file read: 65,535 piles take about 5 MB.
+inline constexpr std::size_t kMaxShotFileBytes = std::size_t(16) << 20;
 
 Shot load_shot(const std::filesystem::path& path);                  // throws ShotError
 Shot parse_shot(const std::string& text, const std::string& file);  // file: for messages

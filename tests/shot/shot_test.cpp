@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -128,18 +129,187 @@ TEST(ParseShot, PartialLimitsKeepTheOtherDefaults) {
   EXPECT_EQ(in.costs.posture, planner::CostWeights{}.posture);
 }
 
-TEST(ParseShot, AcceptsExtraFieldsAnywhere) {
-  std::string text =
-      edit(R"("piles": [)", R"("title": "Figure 8", "pipeline_notes": {"spp": [1, 2.5, null, true]},
+TEST(ParseShot, TopLevelTakesSchemaAndDescription) {
+  const std::string text =
+      edit(R"("piles": [)", R"("$schema": "../scenes/shot.schema.json", "description": "Figure 8",
   "piles": [)");
-  text =
-      edit(R"("height": 1.0},)", R"("height": 1.0, "colour": "red\u00e9\ud83d\ude00\n"},)", text);
-  text = edit(R"("goal": [3, 2, 1, 0])",
-              R"("goal": [3, 2, 1, 0], "name": {"a/b~c": false}, "limits": {"note": "x"},
-    "costs": {"unit": "s"})",
-              text);
-  PlannerInput in = parse_shot(text, "t.json").planner;
-  EXPECT_EQ(in.piles.size(), 4u);
+  EXPECT_EQ(parse_shot(text, "t.json").planner.piles.size(), 4u);
+  EXPECT_SHOT_ERROR(edit(R"("piles": [)", R"("description": 8, "piles": [)"), "/description", 2);
+}
+
+// Every section refuses a field it does not know, naming the closest known one.
+TEST(ShotErrors, UnknownFieldsSuggestTheClosestName) {
+  struct Case {
+    std::string text, pointer;
+    int line;
+    std::string problem;
+  };
+  const std::string lion_extra = R"("goal": [3, 2, 1, 0],
+    )";
+  auto in_lion = [&](const std::string& extra) {
+    return edit(R"("goal": [3, 2, 1, 0])", lion_extra + extra);
+  };
+  const Case cases[] = {
+      {edit(R"("piles": [)", R"("camra": {}, "piles": [)"), "/camra", 2,
+       R"(unknown field "camra" (did you mean "camera"?))"},
+      {edit(R"("piles": [)", R"("lightning": {}, "piles": [)"), "/lightning", 2,
+       R"(unknown field "lightning" (did you mean "lighting"?))"},
+      {edit(R"("height": 1.0},)", R"("height": 1.0, "radus": 0.2},)"), "/piles/0/radus", 3,
+       R"(unknown field "radus" (did you mean "radius"?))"},
+      {in_lion(R"("limits": {"max_stpe": 1})"), "/lion/limits/max_stpe", 11,
+       R"(unknown field "max_stpe" (did you mean "max_step"?))"},
+      {in_lion(R"("costs": {"postrue": 1})"), "/lion/costs/postrue", 11,
+       R"(unknown field "postrue" (did you mean "posture"?))"},
+      {in_lion(R"("rhythm": {"bmp": 120})"), "/lion/rhythm/bmp", 11,
+       R"(unknown field "bmp" (did you mean "bpm"?))"},
+      {in_lion(R"("limit": {})"), "/lion/limit", 11,
+       R"(unknown field "limit" (did you mean "limits"?))"},
+      {in_lion(R"("characters": {"costume": {"asset": "c.glb", "jointmap": {}}})"),
+       "/lion/characters/costume/jointmap", 11,
+       R"(unknown field "jointmap" (did you mean "joint_map"?))"},
+      {in_lion(R"("characters": {"dancr": "d.glb"})"), "/lion/characters/dancr", 11,
+       R"(unknown character "dancr" (did you mean "dancer"?))"},
+      {edit(R"("piles": [)", R"("camera": {"azimuth": 10}, "piles": [)"), "/camera/azimuth", 2,
+       R"(unknown field "azimuth" (did you mean "azimuth_degrees"?))"},
+      {edit(R"("piles": [)", R"("render": {"SPP": 4}, "piles": [)"), "/render/SPP", 2,
+       R"(unknown field "SPP" (did you mean "spp"?))"},
+      {edit(R"("piles": [)", R"("lighting": {"lamps": [{"position": [0, 0, 1], "colr": [1, 1, 1]}]},
+  "piles": [)"),
+       "/lighting/lamps/0/colr", 2, R"(unknown field "colr" (did you mean "colour"?))"},
+      // Nothing close: the known names instead.
+      {edit(R"("height": 1.0},)", R"("height": 1.0, "z": 0},)"), "/piles/0/z", 3,
+       R"(unknown field "z" (known: x, y, height, radius))"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    ShotError e = error_of(c.text);
+    EXPECT_EQ(e.pointer(), c.pointer) << e.what();
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_EQ(e.problem(), c.problem);
+    EXPECT_EQ(e.problems().size(), 1u) << e.what();
+  }
+  // A layout shot is as strict.
+  EXPECT_SHOT_ERROR(R"({"layout": {"kind": "grid"}, "lion": {"rhythm": {"bpm": 90, "hold": 1}}})",
+                    "/lion/rhythm/hold", 1);
+}
+
+TEST(ShotErrors, EveryProblemAtOnceInLineOrder) {
+  const std::string text = R"({
+  "piles": [
+    {"x": 0.0, "y": 0.0, "height": -1.0},
+    {"x": "a", "y": 0.5, "height": 1.0, "hieght": 2}
+  ],
+  "lion": {"start": [0, 1, 0, 7], "goal": [0, 1, 0, 1], "rhythm": {"bpm": 0}},
+  "camra": {},
+  "render": {"spp": 0, "width": 1.5},
+  "lighting": {"sun": {"colour": [1, 1e38, 1]}}
+}
+)";
+  ShotError e = error_of(text);
+  // By line; within a line in the reader's order (unknown fields first).
+  const std::vector<std::pair<std::string, int>> want = {
+      {"/piles/0/height", 3}, {"/piles/1/hieght", 4},  {"/piles/1/x", 4},
+      {"/lion/start/3", 6},   {"/lion/rhythm/bpm", 6}, {"/camra", 7},
+      {"/render/width", 8},   {"/render/spp", 8},      {"/lighting/sun/colour/1", 9}};
+  ASSERT_EQ(e.problems().size(), want.size()) << e.what();
+  EXPECT_EQ(e.total(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(e.problems()[i].pointer, want[i].first) << i << "\n" << e.what();
+    EXPECT_EQ(e.problems()[i].line, want[i].second) << i << "\n" << e.what();
+  }
+  // The accessors describe the first; the message has one problem a line.
+  EXPECT_EQ(e.pointer(), "/piles/0/height");
+  EXPECT_EQ(e.line(), 3);
+  const std::string what = e.what();
+  EXPECT_EQ(what.rfind("t.json:3: /piles/0/height: expected a non-negative number, got -1.0\n"
+                       "t.json:4: /piles/1/hieght: unknown field \"hieght\" (did you mean "
+                       "\"height\"?)\n",
+                       0),
+            0u)
+      << what;
+  EXPECT_NE(what.find("\nt.json:6: /lion/start/3: index out of range: 7, field has 2 piles\n"),
+            std::string::npos)
+      << what;
+  EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), long(want.size() - 1)) << what;
+}
+
+TEST(ShotErrors, ProblemsThatFollowFromAnotherAreNotReported) {
+  // A pile that could not be read is not checked for overlaps; the start is still checked
+  // against the number of piles.
+  ShotError e = error_of(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 0.0, "y": "0.0",)"));
+  EXPECT_EQ(e.problems().size(), 1u) << e.what();
+  // Limits that could not be read generate no layout.
+  e = error_of(R"({"layout": {"kind": "grid"}, "lion": {"limits": {"max_step": -1}}})");
+  EXPECT_EQ(e.problems().size(), 1u) << e.what();
+  EXPECT_EQ(e.pointer(), "/lion/limits/max_step");
+  // A bad layout field generates none either; the lion's own start is still read.
+  e = error_of(R"({"layout": {"kind": "grid", "count": 0}, "lion": {"start": [0, 1, 2]}})");
+  ASSERT_EQ(e.problems().size(), 2u) << e.what();
+  EXPECT_EQ(e.problems()[0].pointer, "/layout/count");
+  EXPECT_EQ(e.problems()[1].pointer, "/lion/start");
+}
+
+TEST(ShotErrors, TwentyProblemsThenACount) {
+  std::string piles;
+  for (int i = 0; i < 25; ++i)
+    piles += std::string(i ? ",\n" : "\n") + R"(  {"x": )" + std::to_string(i) +
+             R"(, "y": 0, "height": -1})";
+  const std::string text =
+      "{\"piles\": [" + piles + "],\n\"lion\": {\"start\": [0, 1, 2, 3], \"goal\": [0, 1, 2, 3]}}";
+  ShotError e = error_of(text);
+  EXPECT_EQ(e.problems().size(), ShotError::kMaxReportedProblems);
+  EXPECT_EQ(e.total(), 25u);
+  EXPECT_EQ(e.problems().back().pointer, "/piles/19/height");
+  const std::string what = e.what();
+  EXPECT_EQ(what.substr(what.rfind('\n') + 1), "(and 5 more)") << what;
+  EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), 20) << what;
+}
+
+// Values the renderer could not represent are refused where they are written.
+TEST(ShotErrors, ColoursAndPositionsStayRepresentable) {
+  auto with = [](const std::string& section) {
+    return edit(R"("piles": [)", section + R"(,
+  "piles": [)");
+  };
+  struct Case {
+    std::string section, pointer;
+  };
+  const Case refused[] = {
+      {R"("lighting": {"sun": {"colour": [1, 1e38, 1]}})", "/lighting/sun/colour/1"},
+      {R"("lighting": {"sun": {"colour": [10000.5, 1, 1]}})", "/lighting/sun/colour/0"},
+      {R"("lighting": {"sky": {"zenith": [1, 1, 2e4]}})", "/lighting/sky/zenith/2"},
+      {R"("lighting": {"sky": {"type": "uniform", "colour": [1e30, 1, 1]}})",
+       "/lighting/sky/colour/0"},
+      {R"("lighting": {"ground_colour": [1.5, 0.5, 0.5]})", "/lighting/ground_colour/0"},
+      {R"("lighting": {"lamps": [{"position": [0, 0, 1], "colour": [1e38, 1, 1]}]})",
+       "/lighting/lamps/0/colour/0"},
+      {R"("lighting": {"lamps": [{"position": [0, 0, 1e300]}]})", "/lighting/lamps/0/position/2"},
+      {R"("camera": {"mode": "fixed", "position": [1e308, 0, 0]})", "/camera/position/0"},
+      {R"("camera": {"look_at": [0, -2e6, 0]})", "/camera/look_at/1"},
+      {R"("camera": {"aim_offset": [0, 0, 1e308]})", "/camera/aim_offset/2"},
+  };
+  for (const Case& c : refused) {
+    SCOPED_TRACE(c.section);
+    EXPECT_SHOT_ERROR(with(c.section), c.pointer, 2);
+  }
+  EXPECT_NE(error_of(with(R"("lighting": {"sun": {"colour": [1, 1e38, 1]}})"))
+                .problem()
+                .find("[0, 10000]"),
+            std::string::npos);
+  // The bounds themselves are allowed.
+  const Shot shot = parse_shot(with(R"("lighting": {"sun": {"colour": [10000, 0, 1]},
+    "ground_colour": [1, 1, 1], "lamps": [{"position": [1e6, -1e6, 0]}]},
+  "camera": {"mode": "fixed", "position": [-1e6, 0, 1e6], "aim_offset": [0, 1e6, 0]})"),
+                               "t.json");
+  EXPECT_EQ(shot.lighting.sun.colour[0], 1e4);
+  EXPECT_EQ(shot.camera.position[2], 1e6);
+}
+
+TEST(ShotErrors, PilesStayWithinAMillionMetres) {
+  EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 1e7, "y": 0.5,)"), "/piles/1/x", 4);
+  EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 0.0, "y": -1e300,)"), "/piles/1/y", 4);
+  EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": 1e9})"), "/piles/3/height", 6);
+  EXPECT_SHOT_ERROR(edit(R"("radius": 0.2)", R"("radius": 101)"), "/piles/2/radius", 5);
 }
 
 TEST(ParseShot, CrlfLineEndingsCountLines) {
@@ -177,7 +347,9 @@ TEST(ShotErrors, WrongTypes) {
                     "/lion/start/1", 9);
   EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": true})"), "/piles/3/height", 6);
   EXPECT_SHOT_ERROR(R"([1, 2])", "", 1);
-  EXPECT_SHOT_ERROR(edit(R"("piles": [)", R"("piles": {"a": 1}, "p": [)"), "/piles", 2);
+  EXPECT_SHOT_ERROR(R"({
+  "piles": {"a": 1}, "lion": {"start": [0, 0, 0, 0], "goal": [0, 0, 0, 0]}})",
+                    "/piles", 2);
   EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5, "height": 1.0},)", R"(7,)"), "/piles/1", 4);
   EXPECT_SHOT_ERROR(edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0], "limits": [])"),
                     "/lion/limits", 10);
@@ -370,6 +542,51 @@ TEST(ShotErrors, MalformedJson) {
                     6);
   // Malformed text says so in the message.
   EXPECT_NE(error_of(unclosed).problem().find("JSON"), std::string::npos);
+}
+
+// parse_shot takes any bytes: what a hostile file can make it do is bounded.
+TEST(ShotErrors, HostileTextIsAnErrorNotACrash) {
+  // Deep nesting stops at 256 levels, with the pointer of where it stopped.
+  ShotError deep = error_of(R"({"lion": {"characters": )" + std::string(100000, '[') + "\n");
+  EXPECT_NE(deep.problem().find("nesting deeper than 256 levels"), std::string::npos)
+      << deep.what();
+  EXPECT_EQ(deep.pointer().rfind("/lion/characters/0/0/0/", 0), 0u);
+  // A file past 16 MiB is not read.
+  ShotError big = error_of(kBase + std::string(kMaxShotFileBytes, ' '));
+  EXPECT_NE(big.problem().find("at most 16777216"), std::string::npos) << big.what();
+  // A million values at most (65,535 piles take a third of that).
+  std::string many = R"({"description": [)";
+  for (int i = 0; i < 1'000'001; ++i)
+    many += i ? ",0" : "0";
+  EXPECT_NE(error_of(many + "]}").problem().find("more than 1000000 values"), std::string::npos);
+  // A key's control characters and great length stay out of the message's lines.
+  ShotError odd = error_of(edit(
+      R"("piles": [)", "\"ca\\nmera\": 1, \"" + std::string(5000, 'k') + "\": 2,\n  \"piles\": ["));
+  ASSERT_EQ(odd.problems().size(), 2u) << odd.what();
+  EXPECT_EQ(odd.problems()[0].pointer, "/ca\nmera");
+  const std::string what = odd.what();
+  EXPECT_EQ(std::count(what.begin(), what.end(), '\n'), 1) << what;
+  EXPECT_NE(what.find(R"(t.json:2: /ca\u000amera: unknown field "ca\u000amera" (did you mean )"
+                      R"("camera"?))"),
+            std::string::npos)
+      << what;
+  EXPECT_NE(what.find(R"(unknown field ")" + std::string(60, 'k') + R"(..." (known: )"),
+            std::string::npos);
+  // A number's text is quoted in part.
+  EXPECT_EQ(error_of(edit(R"("height": 1.2})", R"("height": 1)" + std::string(1000, 'x') + "}"))
+                .problem()
+                .size(),
+            std::string("invalid JSON: invalid number '").size() + 40 +
+                std::string("': unexpected character").size());
+}
+
+TEST(LoadShot, EndlessInputStopsAtTheLimit) {
+  try {
+    load_shot("/dev/zero");
+    FAIL() << "read /dev/zero";
+  } catch (const ShotError& e) {
+    EXPECT_NE(e.problem().find("larger than 16777216 bytes"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ShotErrors, TooManyPiles) {
