@@ -18,6 +18,7 @@ option(LIONDANCE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
 
 add_subdirectory(core)
 add_subdirectory(planner)

@@ -23,6 +23,7 @@ add_subdirectory(anim)
 add_subdirectory(pipeline)
 add_subdirectory(farm)
 add_subdirectory(compare)
+add_subdirectory(fuzz)
 
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
 
