@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -24,6 +26,8 @@
 #include "render/exr_output.h"
 #include "render/film_output.h"
 #include "render/gltf_scene.h"
+#include "render/limits.h"
+#include "render/memory.h"
 #include "render/oiio_texture.h"
 #include "render/preview.h"
 #include "render/progress.h"
@@ -108,6 +112,20 @@ int run_render_gltf(const RenderGltfArgs& args) {
   }
   if (!args.preview.empty() && !render::preview_format_supported(args.preview))
     return bad_input("--preview: no image format for " + args.preview + " (use .png or .jpg)");
+  // Turned modulo 360 (in double), so any finite angle; Inf and NaN have no direction
+  if (!std::isfinite(args.environment_rotation))
+    return bad_input("--environment-rotation must be a finite angle in degrees");
+  if (!(std::isfinite(args.environment_intensity) &&
+        float(args.environment_intensity) <= render::kMaxRadiance))
+    return bad_input("--environment-intensity must be a finite number <= 1e18");
+  // A film too large for this machine is a resource failure (exit 1): it renders on a larger one
+  const std::uint64_t film_bytes = render::Film::bytes(*width, *height);
+  if (film_bytes > render::memory_limit_bytes()) {
+    std::cerr << "liondance render-gltf: a " << *width << "x" << *height << " film would need "
+              << render::format_bytes(film_bytes) << " of memory, more than the "
+              << render::format_bytes(render::memory_limit_bytes()) << " this process may use\n";
+    return kExitFailure;
+  }
   settings.spp = *spp;
   settings.width = *width;
   settings.height = *height;
@@ -123,6 +141,7 @@ int run_render_gltf(const RenderGltfArgs& args) {
     metadata.colour_space = colour.working_space();
     metadata.chromaticities = colour.chromaticities(colour.working_space());
     render::OiioTextures textures(colour);
+    std::vector<std::string> environment_warnings;
     render::GltfScene gltf = render::load_gltf(args.scene, colour, textures,
                                                float(settings.width) / float(settings.height));
     if (!args.environment.empty()) {
@@ -130,14 +149,17 @@ int run_render_gltf(const RenderGltfArgs& args) {
       render::EnvironmentMapOptions env;
       env.colour_space = args.environment_space;
       env.intensity = float(args.environment_intensity);
-      env.rotation_degrees = float(args.environment_rotation);
-      gltf.scene.environment = render::load_environment_map(args.environment, colour, env);
+      env.rotation_degrees = args.environment_rotation;
+      gltf.scene.environment =
+          render::load_environment_map(args.environment, colour, env, &environment_warnings);
       std::erase_if(gltf.warnings, [](const std::string& w) {
         return w.find("uniform white environment") != std::string::npos;
       });
     }
     for (const std::string& w : gltf.warnings)
       std::cerr << "liondance render-gltf: warning: " << args.scene << ": " << w << "\n";
+    for (const std::string& w : environment_warnings)
+      std::cerr << "liondance render-gltf: warning: " << w << "\n";
 
     // Render with a progress bar (plain lines when stderr is not a terminal)
     std::unique_ptr<render::ProgressReporter> progress;
@@ -157,7 +179,8 @@ int run_render_gltf(const RenderGltfArgs& args) {
                         {"liondance:sceneHash", file_hash(args.scene)},
                         {"liondance:ocioConfig", colour.source()}};
     std::vector<render::ImageLayer> layers = render::exr_layers(result.film, args.half);
-    render::write_exr(output, settings.width, settings.height, layers, metadata, *compression);
+    const std::uint64_t clamped_half =
+        render::write_exr(output, settings.width, settings.height, layers, metadata, *compression);
 
     if (!args.preview.empty()) {
       const render::FilmLayer& beauty = result.film.layer("beauty");
@@ -165,13 +188,32 @@ int run_render_gltf(const RenderGltfArgs& args) {
                             int(beauty.channels.size()), beauty.pixels.data(), colour,
                             colour.working_space());
     }
+    if (result.stats.clamped_samples > 0)
+      std::cerr << "liondance render-gltf: warning: " << result.stats.clamped_samples
+                << " samples had a radiance above " << render::kMaxRadiance
+                << " and were clamped to it\n";
+    if (clamped_half > 0)
+      std::cerr << "liondance render-gltf: warning: " << clamped_half << " half-float values above "
+                << render::kMaxHalf << " were written as it (write without --half to keep them)\n";
     std::cout << "wrote " << output.string() << " (" << settings.width << "x" << settings.height
-              << ", " << settings.spp << " spp, " << metadata.render_seconds << " s)";
+              << ", " << settings.spp << " spp, " << metadata.render_seconds << " s; nan_samples "
+              << result.stats.nan_samples << ", clamped_samples " << result.stats.clamped_samples
+              << ", clamped_half_values " << clamped_half << ")";
     if (!args.preview.empty()) std::cout << " and " << args.preview;
     std::cout << "\n";
   } catch (const std::invalid_argument& e) {
-    // Missing or corrupt scene, texture or config; unsupported required extension
+    // Missing or corrupt scene, texture or config; unsupported required extension; a camera,
+    // light or material the renderer cannot represent
     return bad_input(e.what());
+  } catch (const render::OutOfMemoryError& e) {
+    std::cerr << "liondance render-gltf: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "liondance render-gltf: out of memory (a " << settings.width << "x"
+              << settings.height << " film needs "
+              << render::format_bytes(render::Film::bytes(settings.width, settings.height))
+              << ")\n";
+    return kExitFailure;
   }
   return kExitOk;
 }

@@ -1,7 +1,10 @@
 #include "pipeline/production.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "anim/cast.h"
 #include "anim/lion_rig.h"
@@ -12,6 +15,7 @@
 #include "pipeline/stage.h"
 #include "render/colour.h"
 #include "render/environment_map.h"
+#include "render/limits.h"
 
 namespace liondance::pipeline {
 
@@ -22,6 +26,32 @@ constexpr double kLionBodyHeight = 0.9;  // the lion's centre above its feet, fo
 
 render::Vec3 y_up(double x, double y, double z) {
   return {float(x), float(z), float(-y)};
+}
+
+// Why a camera at `eye` looking at `target` cannot render, with the shot field that placed the
+// faulty point; an empty problem when it can. Both points must be finite and within the ray
+// tracer's reach (render::kMaxCoordinate), and apart once in float.
+struct CameraProblem {
+  std::string pointer, problem;
+};
+CameraProblem camera_problem(const shot::CameraInput& c, const std::array<double, 3>& eye,
+                             const std::array<double, 3>& target) {
+  const bool fixed = c.mode == shot::CameraInput::Mode::kFixed;
+  const auto reachable = [](const std::array<double, 3>& p) {
+    return std::all_of(p.begin(), p.end(),
+                       [](double v) { return std::abs(v) <= double(render::kMaxCoordinate); });
+  };
+  const std::string reach = " is not finite or beyond the 1e18 m the ray tracer reaches";
+  if (!reachable(eye))
+    return {fixed ? "/camera/position" : "/camera/aim_offset", "the camera's position" + reach};
+  if (!reachable(target))
+    return {fixed ? "/camera/look_at" : "/camera/aim_offset", "the point it looks at" + reach};
+  const render::Vec3 e = y_up(eye[0], eye[1], eye[2]), a = y_up(target[0], target[1], target[2]);
+  const float apart = render::length(e - a);
+  if (!(apart > 0 && std::isfinite(apart)))
+    return {fixed ? "/camera/look_at" : "/camera/distance",
+            "the camera's position and the point it looks at are too close to tell apart"};
+  return {};
 }
 
 }  // namespace
@@ -45,6 +75,19 @@ struct Production::Impl {
     }
     c[2] += kLionBodyHeight;
     return c;
+  }
+
+  // The camera's position and the point it looks at at time t, in the shot's frame.
+  std::pair<std::array<double, 3>, std::array<double, 3>> camera_at(double t) const {
+    const shot::CameraInput& c = shot.camera;
+    if (c.mode == shot::CameraInput::Mode::kFixed) return {c.position, c.look_at};
+    std::array<double, 3> target = smoothed_centre(t);
+    for (int k = 0; k < 3; ++k)
+      target[k] += c.aim_offset[k];
+    const double az = path_heading + c.azimuth_degrees * kPi / 180.0;
+    const std::array<double, 3> eye{target[0] + c.distance * std::cos(az),
+                                    target[1] + c.distance * std::sin(az), target[2] + c.height};
+    return {eye, target};
   }
 
   // The centre smoothed by a Gaussian of sigma = smoothing / 2 over 33 fixed taps: a pure
@@ -115,6 +158,11 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
   }
   const auto a = d.centre(0.0), b = d.centre(d.performance->duration());
   d.path_heading = (a[0] == b[0] && a[1] == b[1]) ? 0.0 : std::atan2(b[1] - a[1], b[0] - a[0]);
+  // A camera that cannot render is bad input, said before any frame (the follow camera's
+  // offsets are the same at every frame; the lion stays within reach)
+  const auto [eye, target] = d.camera_at(0.0);
+  if (const CameraProblem bad = camera_problem(shot.camera, eye, target); !bad.problem.empty())
+    throw shot::ShotError(shot.file, bad.pointer, 0, bad.problem);
 }
 
 Production::~Production() = default;
@@ -190,20 +238,11 @@ render::Scene Production::scene(int frame) const {
     scene.meshes.push_back(std::move(mesh));
   }
 
-  // Camera
+  // Camera (looking straight down or up, Mat4::look_at turns the image's up to the shot's +y)
   const shot::CameraInput& c = s.camera;
-  std::array<double, 3> eye, target;
-  if (c.mode == shot::CameraInput::Mode::kFixed) {
-    eye = c.position;
-    target = c.look_at;
-  } else {
-    target = d.smoothed_centre(t);
-    for (int k = 0; k < 3; ++k)
-      target[k] += c.aim_offset[k];
-    const double az = d.path_heading + c.azimuth_degrees * kPi / 180.0;
-    eye = {target[0] + c.distance * std::cos(az), target[1] + c.distance * std::sin(az),
-           target[2] + c.height};
-  }
+  const auto [eye, target] = d.camera_at(t);
+  if (const CameraProblem bad = camera_problem(c, eye, target); !bad.problem.empty())
+    throw ProductionError(s.file + ": " + bad.pointer + ": " + bad.problem, 2);
   render::Camera& cam = scene.camera;
   cam.camera_to_world = render::Mat4::look_at(y_up(eye[0], eye[1], eye[2]),
                                               y_up(target[0], target[1], target[2]), {0, 1, 0});

@@ -22,6 +22,7 @@ add_library(liondance_render
   integrator.cpp
   lights.cpp
   math.cpp
+  memory.cpp
   progress.cpp
   renderer.cpp
   texture.cpp

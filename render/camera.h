@@ -1,10 +1,18 @@
 #pragma once
 // Perspective camera rays: pinhole or thin lens, with a time inside the shutter interval.
 
+#include <string>
+
 #include "render/math.h"
 #include "render/scene.h"
 
 namespace liondance::render {
+
+// Why `camera_to_world` cannot place a camera, or "" when it can: every entry finite, the
+// position within kMaxCoordinate (render/limits.h), and three axes of non-zero length that are
+// far from coplanar (a scale of 0 or a zero matrix are not cameras). Scale and mirroring are
+// allowed: rays are normalised after the transform.
+std::string camera_transform_problem(const Mat4& camera_to_world);
 
 struct CameraRay {
   Vec3 origin;
@@ -14,6 +22,8 @@ struct CameraRay {
 
 class CameraModel {
  public:
+  // Throws std::invalid_argument for a transform camera_transform_problem refuses and for a bad
+  // lens, field of view or shutter.
   CameraModel(const Camera& camera, int width, int height);
 
   // A ray through film position (x, y) in pixels (0,0 = top-left corner of the image), with lens

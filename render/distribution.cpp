@@ -6,25 +6,34 @@
 
 namespace liondance::render {
 
-Distribution1D::Distribution1D(std::vector<float> weights) : func_(std::move(weights)) {
-  if (func_.empty()) throw std::invalid_argument("Distribution1D: no weights");
-  for (float& w : func_)
-    if (!(w > 0) || !std::isfinite(w)) w = 0;
+Distribution1D::Distribution1D(const std::vector<double>& weights) : size_(weights.size()) {
+  if (weights.empty()) throw std::invalid_argument("Distribution1D: no weights");
   // Accumulate in double so the table is exact enough for millions of entries.
-  cdf_.assign(func_.size() + 1, 0.0);
-  for (size_t i = 0; i < func_.size(); ++i)
-    cdf_[i + 1] = cdf_[i] + double(func_[i]);
-  const double total = cdf_.back();
-  integral_ = float(total / double(func_.size()));
+  cdf_.assign(size_ + 1, 0.0);
+  for (size_t i = 0; i < size_; ++i) {
+    const double w = weights[i];
+    cdf_[i + 1] = cdf_[i] + (w > 0 && std::isfinite(w) ? w : 0.0);
+  }
+  double total = cdf_.back();
+  if (!std::isfinite(total)) {
+    // Finite weights whose sum overflows: the same distribution from weights scaled down.
+    const double scale = 0x1p-64;
+    for (size_t i = 0; i < size_; ++i) {
+      const double w = weights[i];
+      cdf_[i + 1] = cdf_[i] + (w > 0 && std::isfinite(w) ? w * scale : 0.0);
+    }
+    total = cdf_.back() / scale;
+  }
+  integral_ = float(total / double(size_));
   if (total <= 0) {
-    std::fill(func_.begin(), func_.end(), 1.0f);
-    for (size_t i = 0; i <= func_.size(); ++i)
-      cdf_[i] = double(i) / double(func_.size());
+    for (size_t i = 0; i <= size_; ++i)
+      cdf_[i] = double(i) / double(size_);
     integral_ = 0;  // remembers that the weights were all zero
     return;
   }
+  const double sum = cdf_.back();
   for (double& c : cdf_)
-    c /= total;
+    c /= sum;
   cdf_.back() = 1.0;
 }
 
@@ -32,7 +41,7 @@ size_t Distribution1D::sample_discrete(float u, float* probability, float* remap
   // The last bin whose cdf start is <= u, skipping empty bins.
   const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), double(u));
   size_t i = size_t(std::max<std::ptrdiff_t>(0, (it - cdf_.begin()) - 1));
-  i = std::min(i, func_.size() - 1);
+  i = std::min(i, size_ - 1);
   while (cdf_[i + 1] - cdf_[i] <= 0 && i > 0)
     --i;
   const double p = cdf_[i + 1] - cdf_[i];
@@ -49,28 +58,28 @@ float Distribution1D::sample_continuous(float u, float* pdf, size_t* bin) const 
   float remapped = 0;
   float p = 0;
   const size_t i = sample_discrete(u, &p, &remapped);
-  if (pdf) *pdf = p * float(func_.size());
+  if (pdf) *pdf = p * float(size_);
   if (bin) *bin = i;
-  return std::min((float(i) + remapped) / float(func_.size()), 0x1.fffffep-1f);
+  return std::min((float(i) + remapped) / float(size_), 0x1.fffffep-1f);
 }
 
 float Distribution1D::pdf(float x) const {
   if (!(x >= 0 && x < 1)) return 0;
-  const size_t i = std::min(size_t(x * float(func_.size())), func_.size() - 1);
-  return discrete_probability(i) * float(func_.size());
+  const size_t i = std::min(size_t(x * float(size_)), size_ - 1);
+  return discrete_probability(i) * float(size_);
 }
 
 Distribution2D::Distribution2D(const std::vector<float>& weights, int width, int height) {
   if (width <= 0 || height <= 0 || weights.size() != size_t(width) * size_t(height))
     throw std::invalid_argument("Distribution2D: table size does not match width*height");
-  std::vector<float> row_sums(static_cast<size_t>(height));
+  std::vector<double> row_sums(static_cast<size_t>(height));
   for (int y = 0; y < height; ++y) {
-    std::vector<float> row(weights.begin() + std::ptrdiff_t(y) * width,
-                           weights.begin() + std::ptrdiff_t(y + 1) * width);
-    conditional_.emplace_back(std::move(row));
+    const std::vector<double> row(weights.begin() + std::ptrdiff_t(y) * width,
+                                  weights.begin() + std::ptrdiff_t(y + 1) * width);
+    conditional_.emplace_back(row);
     row_sums[size_t(y)] = conditional_.back().integral();
   }
-  marginal_ = Distribution1D(std::move(row_sums));
+  marginal_ = Distribution1D(row_sums);
 }
 
 Vec2 Distribution2D::sample(Vec2 u, float* pdf) const {

@@ -12,12 +12,12 @@ namespace liondance::render {
 class Distribution1D {
  public:
   Distribution1D() = default;
-  // `weights` >= 0 (negative or non-finite ones count as 0). All zero: uniform.
-  explicit Distribution1D(std::vector<float> weights);
+  // `weights` >= 0 (negative or non-finite ones count as 0). All zero: uniform. In double, so
+  // that light powers far beyond a float's range still give finite probabilities.
+  explicit Distribution1D(const std::vector<double>& weights);
 
-  size_t size() const { return func_.size(); }
+  size_t size() const { return size_; }
   float integral() const { return integral_; }  // sum of the weights / size (the mean)
-  float weight(size_t i) const { return func_[i]; }
 
   // A bin chosen with probability weight/sum; `remapped` returns u rescaled into [0, 1).
   size_t sample_discrete(float u, float* probability, float* remapped = nullptr) const;
@@ -27,7 +27,7 @@ class Distribution1D {
   float pdf(float x) const;  // density at x in [0, 1)
 
  private:
-  std::vector<float> func_;
+  size_t size_ = 0;
   std::vector<double> cdf_;  // size()+1 entries, cdf_[0] = 0, cdf_.back() = 1
   float integral_ = 0;
 };

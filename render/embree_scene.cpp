@@ -292,6 +292,7 @@ void EmbreeAccel::build(const Scene& scene) {
 }
 
 bool EmbreeAccel::intersect(const RayQuery& ray, RayHit* hit) const {
+  if (!traceable(ray)) return false;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags =
@@ -328,6 +329,7 @@ bool EmbreeAccel::intersect(const RayQuery& ray, RayHit* hit) const {
 }
 
 bool EmbreeAccel::occluded(const RayQuery& ray) const {
+  if (!traceable(ray)) return true;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;

@@ -13,6 +13,7 @@
 //   updates the vertex buffers and instance transforms and refits (RTC_BUILD_QUALITY_REFIT).
 //   Rays carry a time in [0, 1].
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -48,6 +49,17 @@ struct RayQuery {
   bool coherent = false;  // camera rays
 };
 
+// Whether Embree can trace `ray`: origin and direction components within +-FLT_LARGE
+// (1.844e18; NaN fails), tnear and tfar not NaN, time in [0, 1]. Embree asserts this
+// (ray.valid()) and aborts otherwise; intersect() and occluded() check it first.
+inline bool traceable(const RayQuery& ray) {
+  constexpr float kLarge = 1.844e18f;
+  const auto within = [](float v) { return std::abs(v) <= kLarge; };
+  return within(ray.origin.x) && within(ray.origin.y) && within(ray.origin.z) &&
+         within(ray.direction.x) && within(ray.direction.y) && within(ray.direction.z) &&
+         ray.tnear == ray.tnear && ray.tfar == ray.tfar && ray.time >= 0 && ray.time <= 1;
+}
+
 struct RayHit {
   float t = 0;
   float u = 0, v = 0;  // barycentrics of vertices 1 and 2
@@ -74,6 +86,7 @@ class EmbreeAccel {
   // Makes the BVHs for `scene`: prototypes not seen before are built, the top level rebuilt.
   void build(const Scene& scene);
 
+  // A ray that is not traceable() misses (intersect) and is blocked (occluded).
   bool intersect(const RayQuery& ray, RayHit* hit) const;
   bool occluded(const RayQuery& ray) const;
 

@@ -1,9 +1,12 @@
 #include "render/environment.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "render/bsdf.h"
+#include "render/limits.h"
 
 namespace liondance::render {
 
@@ -22,9 +25,40 @@ Vec3 latlong_to_direction(Vec2 uv) {
   return {s * std::sin(phi), std::cos(theta), -s * std::cos(phi)};
 }
 
+namespace {
+
+// Throws unless every radiance the environment can give is finite and within kMaxRadiance.
+void check_representable(const Environment& env) {
+  using Type = Environment::Type;
+  const auto check = [&](double value, const char* what) {
+    if (!(std::abs(value * double(env.intensity)) <= kMaxRadiance)) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "environment: %s %g times intensity %g is not a radiance the renderer "
+                    "represents (finite, at most %g)",
+                    what, value, double(env.intensity), double(kMaxRadiance));
+      throw std::invalid_argument(text);
+    }
+  };
+  if (!(env.intensity >= 0 && std::isfinite(env.intensity)))
+    throw std::invalid_argument("environment: its intensity must be finite and >= 0");
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c)
+      if (!std::isfinite(env.rotation.m[r][c]))
+        throw std::invalid_argument("environment: its rotation is not finite");
+  if (env.type == Type::kUniform) check(env.colour.max_abs_component(), "a colour of");
+  if (env.type == Type::kSky)
+    for (const RGB& c : {env.sky_zenith, env.sky_horizon, env.sky_ground, env.sky_glow})
+      check(c.max_abs_component(), "a sky colour of");
+  if (env.type == Type::kImage)
+    for (float v : env.image_rgb)
+      if (!(std::abs(double(v) * double(env.intensity)) <= kMaxRadiance)) check(v, "a texel of");
+}
+
+}  // namespace
+
 EnvironmentLight::EnvironmentLight(const Environment& environment, const Sun& sun)
     : env_(environment) {
-  to_local_ = env_.rotation.inverse();
   using Type = Environment::Type;
   if (env_.type == Type::kNone) return;
   if (env_.type == Type::kImage) {
@@ -32,6 +66,8 @@ EnvironmentLight::EnvironmentLight(const Environment& environment, const Sun& su
         env_.image_rgb.size() != size_t(env_.image_width) * size_t(env_.image_height) * 3)
       throw std::invalid_argument("environment image: buffer size does not match width*height*3");
   }
+  check_representable(env_);
+  to_local_ = env_.rotation.inverse();
   if (sun.enabled && length(sun.direction) > 0) {
     sun_direction_ = normalize(to_local_.vector(sun.direction));
     sun_glow_ = !env_.sky_glow.is_black();
@@ -88,12 +124,14 @@ RGB EnvironmentLight::local_radiance(Vec3 d) const {
       return c * env_.intensity;
     }
     case Type::kImage: {
-      // Nearest texel: the same piecewise-constant function the sampling table holds.
+      // Nearest texel: the same piecewise-constant function the sampling table holds. A NaN
+      // direction has no texel; negative channels are black (the table weighs at least 0).
       const Vec2 uv = direction_to_latlong(d);
+      if (!(uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1)) return RGB(NAN);
       const int x = std::min(int(uv.x * float(env_.image_width)), env_.image_width - 1);
       const int y = std::min(int(uv.y * float(env_.image_height)), env_.image_height - 1);
       const float* p = &env_.image_rgb[(size_t(y) * size_t(env_.image_width) + size_t(x)) * 3];
-      return RGB(p[0], p[1], p[2]) * env_.intensity;
+      return RGB(std::max(p[0], 0.0f), std::max(p[1], 0.0f), std::max(p[2], 0.0f)) * env_.intensity;
     }
   }
   return RGB(0.0f);

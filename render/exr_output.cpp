@@ -21,6 +21,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "render/limits.h"
 #include "render/output_file.h"
 
 #ifndef LIONDANCE_VERSION
@@ -129,6 +130,7 @@ struct Part {
   std::vector<const ImageLayer*> layers;
   std::vector<std::vector<Imath::half>> halves;
   Imf::FrameBuffer frame_buffer;
+  std::uint64_t clamped = 0;  // half values beyond +-kMaxHalf written as +-kMaxHalf
 
   void build(int width, int height) {
     std::size_t pixels = std::size_t(width) * std::size_t(height);
@@ -140,8 +142,14 @@ struct Part {
       std::size_t element = sizeof(float);
       if (half) {
         std::vector<Imath::half>& h = halves.emplace_back(pixels * n);
-        for (std::size_t i = 0; i < h.size(); ++i)
-          h[i] = Imath::half(layer->data[i]);
+        for (std::size_t i = 0; i < h.size(); ++i) {
+          float v = layer->data[i];
+          if (std::abs(v) > kMaxHalf) {  // Inf included; beyond it a half rounds to Inf
+            v = std::copysign(kMaxHalf, v);
+            ++clamped;
+          }
+          h[i] = Imath::half(v);
+        }
         base = reinterpret_cast<char*>(h.data());
         element = sizeof(Imath::half);
       } else {
@@ -207,9 +215,9 @@ ExrCamera exr_camera(const std::array<float, 3>& eye, const std::array<float, 3>
   return camera;
 }
 
-void write_exr(const std::filesystem::path& path, int width, int height,
-               std::span<const ImageLayer> layers, const ExrMetadata& metadata,
-               Compression compression) {
+std::uint64_t write_exr(const std::filesystem::path& path, int width, int height,
+                        std::span<const ImageLayer> layers, const ExrMetadata& metadata,
+                        Compression compression) {
   // Check the layers before touching the file system
   if (width <= 0 || height <= 0)
     throw std::invalid_argument("EXR " + path.string() + ": empty image");
@@ -269,6 +277,10 @@ void write_exr(const std::filesystem::path& path, int width, int height,
     throw std::runtime_error("cannot write EXR " + path.string() + ": " + e.what());
   }
   out.commit();
+  std::uint64_t clamped = 0;
+  for (const Part& part : parts)
+    clamped += part.clamped;
+  return clamped;
 }
 
 const ExrChannel* ExrImage::channel(const std::string& name) const {

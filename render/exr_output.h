@@ -73,11 +73,12 @@ struct ExrMetadata {
 // Writes the layers to `path` atomically (a temporary beside it, renamed over it). One part
 // holds every layer, except with DWAA: then colour layers go to the part "colour" (DWAA) and
 // data layers to the part "data" (ZIP), so normals, depth and sample counts stay lossless.
-// Throws std::invalid_argument for inconsistent layers and std::runtime_error naming the file
-// when writing fails.
-void write_exr(const std::filesystem::path& path, int width, int height,
-               std::span<const ImageLayer> layers, const ExrMetadata& metadata,
-               Compression compression = Compression::kZip);
+// Half layers never hold Inf: values beyond +-65504 (the largest half, Inf included) are
+// written as +-65504; the count of such values is returned. Throws std::invalid_argument for
+// inconsistent layers and std::runtime_error naming the file when writing fails.
+std::uint64_t write_exr(const std::filesystem::path& path, int width, int height,
+                        std::span<const ImageLayer> layers, const ExrMetadata& metadata,
+                        Compression compression = Compression::kZip);
 
 // An EXR read back whole (all parts), for tests and comparisons.
 struct ExrChannel {

@@ -3,6 +3,7 @@
 // the EXR writer can write any of them. Pixels are row-major from the top row, channels
 // interleaved. Data layers (N, P, Z, samples, variance) are never colour converted.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,7 +31,8 @@ struct FilmLayer {
 //   Z        Z        camera depth (distance along the view axis) of the first hit; +inf when
 //                     no sample of the pixel hit anything
 //   P        X,Y,Z    world position of the first hit
-//   samples  Y        number of samples accepted into the pixel (NaN/Inf ones are dropped)
+//   samples  Y        number of samples accepted into the pixel (NaN ones are dropped; those
+//                     beyond kMaxRadiance, Inf included, are clamped and kept)
 //   variance R,G,B    unbiased sample variance of the per-sample beauty (divide by the sample
 //                     count for the variance of the pixel mean)
 // N, Z and P average over the samples that hit geometry.
@@ -39,7 +41,11 @@ struct Film {
   int height = 0;
   std::vector<FilmLayer> layers;
 
-  static Film make(int width, int height);  // every layer above, zero-filled
+  // Every layer above, zero-filled. Throws OutOfMemoryError (render/memory.h), saying how much
+  // it would need, when that is more than memory_limit_bytes() or the allocation fails.
+  static Film make(int width, int height);
+  // The bytes make(width, height) allocates.
+  static std::uint64_t bytes(int width, int height);
   FilmLayer* find(std::string_view name);
   const FilmLayer* find(std::string_view name) const;
   // The layer with that name; throws std::out_of_range when there is none.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -12,6 +13,10 @@
 #include <span>
 #include <tuple>
 #include <utility>
+
+#include "render/camera.h"
+#include "render/lights.h"
+#include "render/limits.h"
 
 namespace liondance::render {
 
@@ -51,6 +56,7 @@ class Loader {
   void parse();
   void check_extensions();
   RGB factor_colour(const std::vector<double>& v, RGB fallback) const;
+  void check_material(const Material& m, size_t index, const std::string& name) const;
   std::vector<float> read_accessor(int index, int components) const;
   std::vector<uint32_t> read_indices(int index) const;
   std::shared_ptr<const TextureSampler> texture(int index, TextureRole role, int tex_coord);
@@ -77,7 +83,8 @@ class Loader {
   struct PendingLight {
     Vec3 position;
     RGB intensity;
-    std::string name;
+    std::string name;  // its node's
+    std::string what;  // "light 'L' (node 'N')", for messages
   };
   std::vector<PendingLight> pending_lights_;  // point/spot lights, sized once bounds are known
   bool have_camera_ = false;
@@ -87,6 +94,13 @@ class Loader {
   Vec3 bounds_max_{-std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
                    -std::numeric_limits<float>::max()};
 };
+
+// A number as the file might spell it: "1e+38", "0.5".
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 // Node transform: a matrix (column-major in glTF) or T * R * S.
 Mat4 local_transform(const tinygltf::Node& node) {
@@ -395,6 +409,21 @@ std::shared_ptr<const TextureSampler> Loader::texture(int index, TextureRole rol
   return sampler;
 }
 
+// A material whose factors overflowed a float, or whose emission the renderer cannot represent.
+void Loader::check_material(const Material& m, size_t index, const std::string& name) const {
+  const std::string what =
+      "material " + std::to_string(index) + (name.empty() ? "" : " '" + name + "'");
+  for (float v : {m.metallic, m.roughness, m.specular, m.emissive_strength, m.sheen_roughness,
+                  m.normal_scale})
+    if (!std::isfinite(v)) fail(what + ": a factor is not finite (as a float)");
+  for (const RGB& c : {m.base_colour, m.emission, m.sheen_colour})
+    if (!c.is_finite()) fail(what + ": a colour factor is not finite (as a float)");
+  const double emitted = double(m.emission.max_abs_component()) * std::abs(m.emissive_strength);
+  if (!(emitted <= kMaxRadiance))
+    fail(what + ": emissiveFactor times emissiveStrength is " + number_text(emitted) +
+         ", above the " + number_text(kMaxRadiance) + " the renderer represents");
+}
+
 void Loader::add_materials() {
   for (size_t i = 0; i < model_.materials.size(); ++i) {
     const tinygltf::Material& g = model_.materials[i];
@@ -435,6 +464,7 @@ void Loader::add_materials() {
       if (e->Has("specularColorFactor") || e->Has("specularTexture"))
         warn("material " + std::to_string(i) + ": specular colour and textures ignored");
     }
+    check_material(m, i, g.name);
     material_names_.push_back(m.name);
     result_.scene.materials.push_back(std::move(m));
   }
@@ -541,7 +571,19 @@ int Loader::prototype(int mesh_index) {
 }
 
 void Loader::add_light(const tinygltf::Light& light, const Mat4& world, const std::string& name) {
+  const std::string what =
+      "light '" + (light.name.empty() ? name : light.name) + "' (node '" + name + "')";
+  // In double: a float would overflow to Inf and the light would silently go dark
+  double brightest = light.intensity;
+  for (double c : light.color)
+    brightest = std::max(brightest, light.intensity * std::abs(c));
+  if (!std::isfinite(light.intensity) || !(light.intensity >= 0) ||
+      !(std::abs(brightest) <= kMaxRadiance))
+    fail(what + ": intensity " + number_text(light.intensity) + " is beyond what the renderer " +
+         "represents (finite, >= 0, colour times intensity at most " + number_text(kMaxRadiance) +
+         ")");
   RGB colour = factor_colour(light.color, RGB(1.0f)) * float(light.intensity);
+  if (!colour.is_finite()) fail(what + ": its colour is not finite");
   have_lights_ = true;
   if (light.type == "directional") {
     if (result_.scene.sun.enabled) {
@@ -552,12 +594,22 @@ void Loader::add_light(const tinygltf::Light& light, const Mat4& world, const st
     sun.enabled = true;
     sun.direction = normalize(world.vector({0, 0, 1}));  // the light shines down its -Z
     sun.irradiance = colour;                             // lux, 1:1 as irradiance
+    if (!isfinite(sun.direction)) fail(what + ": its node's transform gives it no direction");
+    try {
+      SunLight::from(sun);  // its radiance must be representable
+    } catch (const std::invalid_argument& e) {
+      fail(what + ": " + e.what());
+    }
     return;
   }
   // Point and spot lights: the renderer has no punctual lights, so a small emissive sphere of
   // the same intensity stands in (radiance = I / (pi r^2)); a spot's cone is ignored.
   if (light.type == "spot") warn(name + ": spot light rendered as a point light (cone ignored)");
-  pending_lights_.push_back({world.point({0, 0, 0}), colour, name});
+  const Vec3 position = world.point({0, 0, 0});
+  if (!(isfinite(position) && std::max({std::abs(position.x), std::abs(position.y),
+                                        std::abs(position.z)}) <= kMaxCoordinate))
+    fail(what + ": its position is not finite or beyond " + number_text(kMaxCoordinate));
+  pending_lights_.push_back({position, colour, name, what});
 }
 
 void Loader::visit(int index, const Mat4& parent, int depth) {
@@ -593,9 +645,15 @@ void Loader::visit(int index, const Mat4& parent, int depth) {
       fail(name + " names camera " + std::to_string(node.camera) + ", which does not exist");
     const tinygltf::Camera& c = model_.cameras[size_t(node.camera)];
     if (c.type == "perspective") {
+      if (const std::string problem = camera_transform_problem(world); !problem.empty())
+        fail("camera node '" + name + "': " + problem);
+      const double yfov = c.perspective.yfov;
+      if (!(yfov > 0 && yfov < kPi))
+        fail("camera node '" + name + "': yfov " + number_text(yfov) +
+             " is not a field of view in (0, pi) radians");
       Camera& camera = result_.scene.camera;
       camera.camera_to_world = world;
-      camera.vertical_fov_degrees = float(c.perspective.yfov) * 180.0f / kPi;
+      camera.vertical_fov_degrees = float(yfov) * 180.0f / kPi;
       have_camera_ = true;
     } else {
       warn(name + ": " + c.type + " camera not supported; looking for a perspective one");
@@ -626,6 +684,9 @@ void Loader::default_camera(float aspect) {
   const float distance = radius / std::sin(half) * 1.05f;
   const Vec3 eye = centre + normalize(Vec3{0.0f, 0.35f, 1.0f}) * distance;
   camera.camera_to_world = Mat4::look_at(eye, centre, {0, 1, 0});
+  if (const std::string problem = camera_transform_problem(camera.camera_to_world);
+      !problem.empty())
+    fail("no camera in the file, and the one framing the scene's bounds fails: " + problem);
 }
 
 GltfScene Loader::load(float aspect) {
@@ -662,6 +723,12 @@ GltfScene Loader::load(float aspect) {
     m.name = "gltf:light:" + light.name;
     m.base_colour = RGB(0.0f);
     m.specular = 0.0f;
+    const double radiance =
+        double(light.intensity.max_abs_component()) / (double(kPi) * radius * radius);
+    if (!(radiance <= kMaxRadiance))
+      fail(light.what + ": its stand-in sphere (radius " + number_text(radius) +
+           " m) would have a radiance of " + number_text(radiance) + ", above the " +
+           number_text(kMaxRadiance) + " the renderer represents");
     m.emission = light.intensity / (kPi * radius * radius);
     result_.scene.materials.push_back(m);
     Mesh s = sphere(m.name, light.position, radius);

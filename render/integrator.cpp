@@ -1,10 +1,37 @@
 #include "render/integrator.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
+#include <string>
+
+#include "render/limits.h"
 
 namespace liondance::render {
+
+namespace {
+
+// Throws unless the material's numbers are finite and its emission within kMaxRadiance.
+void check_material(const Material& m) {
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("material '" + m.name + "': " + what);
+  };
+  for (float v : {m.metallic, m.roughness, m.specular, m.emissive_strength, m.sheen_roughness,
+                  m.normal_scale})
+    if (!std::isfinite(v)) fail("a factor is not finite");
+  for (const RGB& c : {m.base_colour, m.emission, m.sheen_colour})
+    if (!c.is_finite()) fail("a colour is not finite");
+  const double emitted = double(m.emission.max_abs_component()) * std::abs(m.emissive_strength);
+  if (!(emitted <= kMaxRadiance)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "an emission of %g is above the %g the renderer represents",
+                  emitted, double(kMaxRadiance));
+    fail(text);
+  }
+}
+
+}  // namespace
 
 FrameContext::FrameContext(const Scene& scene, const RenderSettings& s, const EmbreeAccel& a)
     : accel(a),
@@ -13,6 +40,8 @@ FrameContext::FrameContext(const Scene& scene, const RenderSettings& s, const Em
       camera(scene.camera, s.width, s.height),
       sun(SunLight::from(scene.sun)),
       environment(scene.environment, scene.sun) {
+  for (const Material& m : materials)
+    check_material(m);
   // Material names -> indices; meshes without one get the default grey at the end.
   std::map<std::string, int> by_name;
   for (size_t i = 0; i < materials.size(); ++i)
@@ -155,7 +184,11 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
   RayQuery ray{camera_ray.origin, camera_ray.direction, 0, INFINITY, camera_ray.time, true};
 
   for (int bounce = 0;; ++bounce) {
-    // Find the next path vertex
+    // Find the next path vertex; a ray Embree cannot trace spoils the sample (dropped, counted)
+    if (!traceable(ray)) {
+      out.radiance = RGB(NAN);
+      break;
+    }
     RayHit hit;
     ++out.rays;
     if (!frame.accel.intersect(ray, &hit)) {

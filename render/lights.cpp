@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "render/bsdf.h"
+#include "render/limits.h"
 
 namespace liondance::render {
 
@@ -89,14 +93,29 @@ struct SphericalTriangle {
 
 SunLight SunLight::from(const Sun& sun) {
   SunLight light;
+  if (!sun.enabled || sun.irradiance.is_black()) return light;
+  if (!isfinite(sun.direction) || !sun.irradiance.is_finite() ||
+      !std::isfinite(sun.angular_diameter_degrees))
+    throw std::invalid_argument("sun: its direction, irradiance and size must be finite");
   const float len = length(sun.direction);
-  if (!sun.enabled || !(len > 0) || sun.irradiance.is_black()) return light;
+  if (!(len > 0) || !std::isfinite(len)) return light;
   const float half = 0.5f * std::clamp(sun.angular_diameter_degrees, 1e-3f, 90.0f) * kPi / 180;
   light.enabled = true;
   light.direction = sun.direction / len;
   light.cos_max = std::cos(half);
   // E = L * pi * sin^2(half) for a uniform disc seen head-on.
   const float s = std::sin(half);
+  const double to_radiance = 1.0 / (double(kPi) * double(s) * double(s));
+  const double brightest = double(sun.irradiance.max_abs_component()) * to_radiance;
+  if (!(brightest <= kMaxRadiance)) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "sun: an irradiance of %g over %g degrees is a radiance of %g, above the %g the "
+                  "renderer represents",
+                  double(sun.irradiance.max_abs_component()), double(sun.angular_diameter_degrees),
+                  brightest, double(kMaxRadiance));
+    throw std::invalid_argument(text);
+  }
   light.radiance = sun.irradiance / (kPi * s * s);
   return light;
 }
@@ -110,16 +129,17 @@ LightSet::LightSet(const EmbreeAccel& accel, const std::vector<Material>& materi
                    const std::function<int(int, int)>& material_of, const SunLight& sun,
                    const EnvironmentLight& environment)
     : accel_(accel), materials_(materials), sun_(sun), environment_(environment) {
-  std::vector<float> power;
+  // In double: a bright emitter's power (radiance * area * 2 pi) may overflow a float.
+  std::vector<double> power;
   Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
 
   // Emissive triangles: power = mean emission * area * 2 pi (two-sided Lambertian emitter).
   const auto add_mesh = [&](int instance, int mesh) {
     const MeshData& data = accel_.mesh(instance, mesh);
     const int material = material_of(instance, mesh);
-    const float emission =
-        (materials_[size_t(material)].emission * materials_[size_t(material)].emissive_strength)
-            .average();
+    const Material& m = materials_[size_t(material)];
+    const double emission = (double(m.emission.r) + double(m.emission.g) + double(m.emission.b)) /
+                            3 * double(m.emissive_strength);
     const bool emits = std::isfinite(emission) && emission > 0;
     offsets_.push_back(emits ? int(lights_.size()) : -1);
     // Scene bounds from the corners of each mesh's box at time 0 (cheap for many instances).
@@ -140,7 +160,7 @@ LightSet::LightSet(const EmbreeAccel& accel, const std::vector<Material>& materi
       triangle_at(light, 0, p, uv);
       const float area = 0.5f * length(cross(p[1] - p[0], p[2] - p[0]));
       lights_.push_back(light);
-      power.push_back(std::isfinite(area) ? emission * area * 2 * kPi : 0.0f);
+      power.push_back(std::isfinite(area) ? emission * double(area) * 2 * kPi : 0.0);
     }
   };
   for (size_t m = 0; m < accel_.frame_mesh_count(); ++m)
@@ -154,16 +174,17 @@ LightSet::LightSet(const EmbreeAccel& accel, const std::vector<Material>& materi
 
   // Distant lights: power as if they lit a disc of the scene's bounding radius.
   const float radius = lo.x <= hi.x ? std::max(0.5f * length(hi - lo), 1e-3f) : 1.0f;
-  const float disc = kPi * radius * radius;
+  const double disc = kPi * double(radius) * double(radius);
   if (sun_.enabled) {
     sun_index_ = int(lights_.size());
     lights_.push_back({Kind::kSun});
-    power.push_back((sun_.radiance * sun_.solid_angle()).average() * disc);
+    const RGB& l = sun_.radiance;
+    power.push_back((double(l.r) + double(l.g) + double(l.b)) / 3 * sun_.solid_angle() * disc);
   }
   if (environment_.active()) {
     environment_index_ = int(lights_.size());
     lights_.push_back({Kind::kEnvironment});
-    power.push_back(environment_.mean_radiance() * 4 * kPi * disc);
+    power.push_back(double(environment_.mean_radiance()) * 4 * kPi * disc);
   }
   if (!lights_.empty()) select_ = Distribution1D(std::move(power));
 }

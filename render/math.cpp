@@ -20,7 +20,15 @@ Mat4 Mat4::rotate(Vec3 axis, float radians) {
 
 Mat4 Mat4::look_at(Vec3 eye, Vec3 target, Vec3 up) {
   const Vec3 back = normalize(eye - target);  // camera +Z
-  const Vec3 right = normalize(cross(up, back));
+  // Below this sine of the angle between the view and `up` their cross product is mostly
+  // rounding (float): the fallback up takes over.
+  constexpr float kParallel = 1e-5f;
+  Vec3 side = cross(up, back);
+  if (!(length(side) > kParallel * length(up)) && isfinite(back)) {
+    side = cross({0, 0, -1}, back);
+    if (!(length(side) > kParallel)) side = cross({0, 1, 0}, back);
+  }
+  const Vec3 right = normalize(side);
   const Vec3 true_up = cross(back, right);
   Mat4 r;
   for (int i = 0; i < 3; ++i) {

@@ -80,6 +80,9 @@ struct RGB {
   constexpr RGB(float r_, float g_, float b_) : r(r_), g(g_), b(b_) {}
   constexpr explicit RGB(float v) : r(v), g(v), b(v) {}
   float max_component() const { return std::max(r, std::max(g, b)); }
+  float max_abs_component() const {
+    return std::max(std::abs(r), std::max(std::abs(g), std::abs(b)));
+  }
   // The channel mean: used for light power and lobe selection (no colour space is assumed).
   float average() const { return (r + g + b) * (1.0f / 3.0f); }
   bool is_black() const { return r == 0 && g == 0 && b == 0; }
@@ -134,7 +137,12 @@ struct Mat4 {
   }
   // Right-handed rotation by `radians` about the unit `axis`.
   static Mat4 rotate(Vec3 axis, float radians);
-  // A camera-to-world transform at `eye` looking at `target` (camera looks down its -Z, +Y up).
+  // A camera-to-world transform at `eye` looking at `target` (camera looks down its -Z, +Y up),
+  // the image's up as close to `up` as the view allows. Looking along `up` (straight down or
+  // straight up) the image's up is world -Z instead (glTF's forward; the shot's +y, so a camera
+  // straight above the lion shows the shot's x to the right and y up), or +Y when `up` is
+  // itself along Z. eye == target or a non-finite input gives a non-finite matrix, which
+  // CameraModel refuses.
   static Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up);
 
   Vec3 point(Vec3 p) const {

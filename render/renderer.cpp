@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
@@ -14,6 +15,7 @@
 #include "render/filter.h"
 #include "render/flush_denormals.h"
 #include "render/integrator.h"
+#include "render/limits.h"
 
 namespace liondance::render {
 
@@ -49,7 +51,9 @@ void write_pixel(Film& film, int x, int y, const PixelSums& p) {
   for (int c = 0; c < 3; ++c) {
     const double mean = p.radiance[c] * inv;
     beauty[c] = float(mean);
-    variance[c] = n > 1 ? float(std::max(0.0, (p.squares[c] - n * mean * mean) / (n - 1))) : 0.0f;
+    // Samples are within +-kMaxRadiance, so this fits a float; the bound guards the rounding.
+    const double v = n > 1 ? std::max(0.0, (p.squares[c] - n * mean * mean) / (n - 1)) : 0.0;
+    variance[c] = float(std::min(v, double(std::numeric_limits<float>::max())));
   }
   beauty[3] = float(p.alpha * inv);
   float* albedo = film.layer("albedo").at(film.width, x, y);
@@ -110,7 +114,7 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
     const uint64_t total =
         uint64_t(settings.width) * uint64_t(settings.height) * uint64_t(settings.spp);
     uint64_t done = 0;
-    std::atomic<uint64_t> rays{0}, nans{0};
+    std::atomic<uint64_t> rays{0}, nans{0}, clamped_samples{0};
     std::mutex progress_mutex;
 
     tbb::parallel_for(
@@ -120,7 +124,7 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
             const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
             const int x1 = std::min(x0 + ts, settings.width);
             const int y1 = std::min(y0 + ts, settings.height);
-            uint64_t tile_rays = 0, tile_nans = 0;
+            uint64_t tile_rays = 0, tile_nans = 0, tile_clamped = 0;
             for (int y = y0; y < y1; ++y)
               for (int x = x0; x < x1; ++x) {
                 PixelSums sums;
@@ -135,12 +139,20 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
                                             {c.v[2], c.v[3]}, u_time);
                   const PathSample path = trace_path(frame, sampler, ray);
                   tile_rays += path.rays;
-                  if (!path.radiance.is_finite()) {
+                  float rgb[3] = {path.radiance.r, path.radiance.g, path.radiance.b};
+                  if (std::isnan(rgb[0]) || std::isnan(rgb[1]) || std::isnan(rgb[2])) {
                     ++tile_nans;  // dropped: never reaches the film
                     continue;
                   }
+                  // An overflowing sample (Inf included) is clamped, counted and kept
+                  bool clamped = false;
+                  for (float& v : rgb)
+                    if (std::abs(v) > kMaxRadiance) {
+                      v = std::copysign(kMaxRadiance, v);
+                      clamped = true;
+                    }
+                  tile_clamped += clamped;
                   // Accumulate the sample into its pixel
-                  const float rgb[3] = {path.radiance.r, path.radiance.g, path.radiance.b};
                   for (int k = 0; k < 3; ++k) {
                     sums.radiance[k] += rgb[k];
                     sums.squares[k] += double(rgb[k]) * double(rgb[k]);
@@ -162,6 +174,7 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
               }
             rays += tile_rays;
             nans += tile_nans;
+            clamped_samples += tile_clamped;
             const uint64_t tile_samples =
                 uint64_t(x1 - x0) * uint64_t(y1 - y0) * uint64_t(settings.spp);
             // Counted under the lock so the callback sees a non-decreasing count.
@@ -173,6 +186,7 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
     result.stats.camera_rays = total;
     result.stats.rays = rays;
     result.stats.nan_samples = nans;
+    result.stats.clamped_samples = clamped_samples;
     result.stats.render_seconds =
         std::chrono::duration<double>(Clock::now() - render_start).count();
   });

@@ -17,8 +17,11 @@ using ProgressCallback = std::function<void(uint64_t samples_done, uint64_t samp
 
 struct RenderStats {
   uint64_t camera_rays = 0;
-  uint64_t rays = 0;          // every ray traced: camera, bounce and shadow
-  uint64_t nan_samples = 0;   // samples whose radiance was NaN or Inf: dropped, not in the film
+  uint64_t rays = 0;         // every ray traced: camera, bounce and shadow
+  uint64_t nan_samples = 0;  // samples whose radiance was NaN: dropped, not in the film
+  // Samples with a radiance component beyond +-kMaxRadiance (render/limits.h), Inf included:
+  // clamped to it and kept, so the film and its variance stay finite.
+  uint64_t clamped_samples = 0;
   double build_seconds = 0;   // BVH builds for this frame
   bool refitted = false;      // the frame's BVH was refitted from the previous frame's
   double render_seconds = 0;  // tracing, after the builds
@@ -33,7 +36,9 @@ struct RenderResult {
 // BVH of each Prototype (built once, RTC_BUILD_QUALITY_HIGH, keyed by the shared_ptr's object).
 // Per-frame meshes are rebuilt every frame at RTC_BUILD_QUALITY_LOW, or refitted when their
 // topology is the same as the previous frame's (RenderStats::refitted). Not thread-safe: one
-// render at a time per Renderer. Throws std::invalid_argument for malformed scenes.
+// render at a time per Renderer. Throws std::invalid_argument for malformed scenes (a camera,
+// light or material it cannot represent included: render/limits.h) and OutOfMemoryError
+// (render/memory.h) for a film larger than the memory this process may use.
 class Renderer {
  public:
   // `embree_device_config` goes to rtcNewDevice; empty: default_embree_config() (render/

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "render/environment.h"
@@ -31,6 +32,20 @@ TEST(Distribution1D, PicksBinsInProportionAndSkipsEmptyOnes) {
 TEST(Distribution1D, AllZeroWeightsFallBackToUniform) {
   const lr::Distribution1D d({0, 0});
   EXPECT_FLOAT_EQ(d.pdf(0.7f), 1.0f);
+}
+
+TEST(Distribution1D, WeightsBeyondAFloatGiveFiniteProbabilities) {
+  // Light powers (radiance * area * 2 pi) of bright, large emitters overflow a float
+  const lr::Distribution1D bright({1e300, 1});
+  EXPECT_FLOAT_EQ(bright.discrete_probability(0), 1.0f);
+  float p = 0;
+  EXPECT_EQ(bright.sample_discrete(0.5f, &p), 0u);
+  EXPECT_FLOAT_EQ(p, 1.0f);
+  // Even where their sum overflows a double
+  const lr::Distribution1D both({1e308, 1e308, 0});
+  EXPECT_FLOAT_EQ(both.discrete_probability(0), 0.5f);
+  EXPECT_FLOAT_EQ(both.discrete_probability(1), 0.5f);
+  EXPECT_TRUE(std::isfinite(both.pdf(0.1f)));
 }
 
 TEST(Distribution2D, DensityIntegratesToOneAndMatchesSamples) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "render/limits.h"
 #include "render/renderer.h"
 #include "tests/render/temp_dir.h"
 
@@ -36,6 +37,15 @@ fs::path write_map(const fs::path& file, int width, int height, std::array<float
   EXPECT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
   out->close();
   return file;
+}
+
+RenderSettings testing_settings() {
+  RenderSettings settings;
+  settings.width = 8;
+  settings.height = 4;
+  settings.spp = 4;
+  settings.threads = 1;
+  return settings;
 }
 
 TEST(EnvironmentMap, UntaggedMapsAreLinearRec709ConvertedIntoACEScg) {
@@ -108,6 +118,59 @@ TEST(EnvironmentMap, BadFilesNameTheFile) {
   EXPECT_THROW(
       load_environment_map(write_map(dir.path / "ok.exr", 8, 4, {1, 1, 1}), colour, options),
       std::invalid_argument);
+}
+
+TEST(EnvironmentMap, NegativeAndHugeChannelsAreClampedWithWarningsNamingTheFile) {
+  TempDir dir;
+  const ColourConfig colour = ColourConfig::load(kConfig);
+  EnvironmentMapOptions options;
+  options.colour_space = colour.working_space();
+  std::vector<std::string> warnings;
+  const fs::path file = write_map(dir.path / "wild.exr", 8, 4, {-0.5f, 1e30f, 0.25f});
+  const Environment env = load_environment_map(file, colour, options, &warnings);
+  for (std::size_t i = 0; i < env.image_rgb.size(); i += 3) {
+    ASSERT_EQ(env.image_rgb[i], 0.0f);
+    ASSERT_EQ(env.image_rgb[i + 1], kMaxRadiance);
+    ASSERT_EQ(env.image_rgb[i + 2], 0.25f);
+  }
+  ASSERT_EQ(warnings.size(), 2u);
+  for (const std::string& w : warnings) {
+    EXPECT_NE(w.find(file.string()), std::string::npos) << w;
+    EXPECT_NE(w.find("32 channel values"), std::string::npos) << w;
+  }
+  // Such a sky renders finite pixels (1e30 used to give Inf variance, and Inf in half floats)
+  Scene scene;
+  scene.environment = env;
+  const RenderResult result = render(scene, testing_settings());
+  for (const char* layer : {"beauty", "variance"})
+    for (float v : result.film.layer(layer).pixels)
+      ASSERT_TRUE(std::isfinite(v)) << layer;
+}
+
+TEST(EnvironmentMap, RotationsAreTurnedModulo360AndNonFiniteOnesRefused) {
+  TempDir dir;
+  const ColourConfig colour = ColourConfig::load(kConfig);
+  const fs::path file = write_map(dir.path / "sky.exr", 8, 4, {1, 1, 1});
+  EnvironmentMapOptions options;
+  options.rotation_degrees = 1e300;  // a float would make it Inf, and the rotation NaN
+  const Environment huge = load_environment_map(file, colour, options);
+  options.rotation_degrees = std::fmod(1e300, 360.0);
+  const Environment reduced = load_environment_map(file, colour, options);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      ASSERT_TRUE(std::isfinite(huge.rotation.m[r][c]));
+      EXPECT_EQ(huge.rotation.m[r][c], reduced.rotation.m[r][c]);
+    }
+  for (double bad : {double(INFINITY), -double(INFINITY), double(NAN)}) {
+    options.rotation_degrees = bad;
+    try {
+      load_environment_map(file, colour, options);
+      ADD_FAILURE() << "rotation " << bad << " must throw";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("rotation"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

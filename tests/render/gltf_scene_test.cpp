@@ -241,6 +241,84 @@ TEST_F(GltfSceneTest, PointLightBecomesAnEmissiveSphereOfTheSameIntensity) {
   EXPECT_NEAR(light->emission.g * kPi * r * r, 5.0f, 1e-3f);
 }
 
+TEST_F(GltfSceneTest, CamerasThatCannotRenderAreErrorsNamingTheNode) {
+  // Node 2 is the camera
+  const auto expect_refused = [&](const char* what, auto edit, const char* problem) {
+    tinygltf::Model model = quad_scene(dir_ / "white.png");
+    edit(model.nodes[2]);
+    const fs::path file = dir_ / (std::string(what) + ".glb");
+    ASSERT_TRUE(testing::write_glb(model, file));
+    const std::string e = error(file);
+    EXPECT_NE(e.find(file.string()), std::string::npos) << what << ": " << e;
+    EXPECT_NE(e.find("camera node 'camera'"), std::string::npos) << what << ": " << e;
+    EXPECT_NE(e.find(problem), std::string::npos) << what << ": " << e;
+  };
+  expect_refused(
+      "scale0",
+      [](tinygltf::Node& n) {
+        n.scale = {0, 0, 0};
+      },
+      "no extent");
+  expect_refused(
+      "zero", [](tinygltf::Node& n) { n.matrix.assign(16, 0.0); }, "no extent");
+  expect_refused(
+      "far",
+      [](tinygltf::Node& n) {
+        n.translation = {1e38, 0, 0};
+      },
+      "beyond");
+  expect_refused(
+      "overflow",
+      [](tinygltf::Node& n) {
+        n.translation = {0, 1e39, 0};
+      },
+      "not finite");
+  tinygltf::Model model = quad_scene(dir_ / "white.png");
+  model.cameras[0].perspective.yfov = 4;
+  const fs::path file = dir_ / "wide.glb";
+  ASSERT_TRUE(testing::write_glb(model, file));
+  EXPECT_NE(error(file).find("yfov 4"), std::string::npos) << error(file);
+}
+
+TEST_F(GltfSceneTest, LightsAndEmissionTooBrightToRenderAreErrorsNamingThem) {
+  // They used to overflow a float to Inf and leave the frame black, with exit 0
+  const auto expect_refused = [&](const char* what, auto edit, const char* named) {
+    tinygltf::Model model = quad_scene(dir_ / "white.png");
+    edit(model);
+    const fs::path file = dir_ / (std::string(what) + ".glb");
+    ASSERT_TRUE(testing::write_glb(model, file));
+    const std::string e = error(file);
+    EXPECT_NE(e.find(file.string()), std::string::npos) << what << ": " << e;
+    EXPECT_NE(e.find(named), std::string::npos) << what << ": " << e;
+  };
+  expect_refused(
+      "sun38", [](tinygltf::Model& m) { m.lights[0].intensity = 1e38; }, "node 'sun'");
+  expect_refused(
+      "sun39", [](tinygltf::Model& m) { m.lights[0].intensity = 1e39; }, "node 'sun'");
+  expect_refused(
+      "point",
+      [](tinygltf::Model& m) {
+        m.lights[0].type = "point";
+        m.lights[0].name = "bulb";
+        m.lights[0].intensity = 1e16;  // fits, but not on a sphere of a few millimetres
+      },
+      "light 'bulb' (node 'sun')");
+  expect_refused(
+      "emissive",
+      [](tinygltf::Model& m) {
+        m.materials[0].emissiveFactor = {1, 1, 1};
+        m.materials[0].extensions["KHR_materials_emissive_strength"] =
+            tinygltf::Value(tinygltf::Value::Object{{"emissiveStrength", tinygltf::Value(1e38)}});
+      },
+      "material 0 'red'");
+  // The brightest of these that fit still load
+  tinygltf::Model model = quad_scene(dir_ / "white.png");
+  model.lights[0].intensity = 1e6;
+  const fs::path file = dir_ / "bright.glb";
+  ASSERT_TRUE(testing::write_glb(model, file));
+  EXPECT_EQ(error(file), "");
+}
+
 TEST_F(GltfSceneTest, MissingFileIsAnErrorNamingIt) {
   fs::path file = dir_ / "absent.glb";
   std::string e = error(file);

@@ -1,14 +1,18 @@
-// `liondance render-gltf` end to end: a tiny .glb rendered to an EXR that oiiotool reads, and
-// bad input (missing file, corrupt glTF, missing texture, unknown required extension) answered
-// with exit code 2 and a message naming the file.
+// `liondance render-gltf` end to end: a tiny .glb rendered to an EXR that oiiotool reads; bad
+// input (missing file, corrupt glTF, missing texture, unknown required extension, a light too
+// bright, a non-finite environment rotation) answered with exit code 2 and a message naming it;
+// half floats beyond 65504 clamped and counted; a film larger than memory refused (exit 1).
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,11 +37,16 @@ std::string slurp(const fs::path& path) {
   return s.str();
 }
 
-// fork + execvp (no shell), stdout and stderr captured through files in `dir`.
-Result run(const fs::path& dir, const std::vector<std::string>& args) {
+// fork + execvp (no shell), stdout and stderr captured through files in `dir`; with
+// `address_space` > 0 the child may map no more than that many bytes (RLIMIT_AS).
+Result run(const fs::path& dir, const std::vector<std::string>& args, rlim_t address_space = 0) {
   const fs::path out = dir / ".stdout", err = dir / ".stderr";
   pid_t pid = fork();
   if (pid == 0) {
+    if (address_space > 0) {
+      const rlimit limit{address_space, address_space};
+      setrlimit(RLIMIT_AS, &limit);
+    }
     int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(o, 1);
@@ -157,6 +166,74 @@ TEST_F(RenderGltfCli, BadInputExitsTwoNamingTheFile) {
   EXPECT_EQ(no_dir.code, 2);
   EXPECT_NE(no_dir.err.find((dir_ / "absent" / "out.exr").string()), std::string::npos);
   EXPECT_EQ(render(scene, {"--ocio", (dir_ / "nope.ocio").string()}).code, 2);
+}
+
+TEST_F(RenderGltfCli, NonFiniteEnvironmentRotationsAreBadInput) {
+  fs::path scene = dir_ / "quad.glb";
+  ASSERT_TRUE(testing::write_glb(testing::quad_scene(dir_ / "white.png"), scene));
+  const fs::path sky = dir_ / "sky.exr";
+  const std::vector<float> pixels(8 * 4 * 3, 0.5f);
+  const ImageLayer layer{"", {"R", "G", "B"}, PixelType::kFloat, pixels.data(), true};
+  write_exr(sky, 8, 4, std::span<const ImageLayer>(&layer, 1), {});
+  // These segfaulted in the environment lookup
+  for (const char* angle : {"inf", "nan", "-inf"}) {
+    Result r = render(
+        scene, {"--environment", sky.string(), std::string("--environment-rotation=") + angle});
+    EXPECT_EQ(r.code, 2) << angle << "\n" << r.err;
+    EXPECT_NE(r.err.find("--environment-rotation"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out.exr"));
+  }
+  // A finite angle of any size turns modulo 360
+  Result r = render(scene, {"--environment", sky.string(), "--environment-rotation", "1e300"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "out.exr"));
+}
+
+TEST_F(RenderGltfCli, AFilmLargerThanMemorySaysHowMuchItWouldNeed) {
+  fs::path scene = dir_ / "quad.glb";
+  ASSERT_TRUE(testing::write_glb(testing::quad_scene(dir_ / "white.png"), scene));
+  // Under a 4 GiB address space, whatever the machine, 77.3 GB cannot fit: a resource failure
+  Result r = run(dir_,
+                 {LIONDANCE_BINARY, "render-gltf", scene.string(), "-o",
+                  (dir_ / "out.exr").string(), "--width", "32768", "--height", "32768", "--quiet"},
+                 rlim_t(4) << 30);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("a 32768x32768 film would need 77.3 GB of memory"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out.exr"));
+}
+
+TEST_F(RenderGltfCli, LightsTooBrightToRenderAreBadInputNamingTheLight) {
+  tinygltf::Model model = testing::quad_scene(dir_ / "white.png");
+  model.lights[0].intensity = 1e39;  // rendered an all-black frame with exit 0
+  fs::path scene = dir_ / "blinding.glb";
+  ASSERT_TRUE(testing::write_glb(model, scene));
+  Result r = render(scene);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(scene.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("node 'sun'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out.exr"));
+}
+
+TEST_F(RenderGltfCli, HalfFloatsBeyond65504AreClampedAndCounted) {
+  tinygltf::Model model = testing::quad_scene(dir_ / "white.png");
+  model.lights[0].intensity = 1e6;  // the quad's radiance is far above the largest half
+  fs::path scene = dir_ / "bright.glb";
+  ASSERT_TRUE(testing::write_glb(model, scene));
+  Result r = render(scene, {"--half"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("nan_samples 0, clamped_samples 0, clamped_half_values "), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("clamped_half_values 0)"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("half-float values above 65504"), std::string::npos) << r.err;
+  ExrImage image = read_exr(dir_ / "out.exr");
+  const ExrChannel* red = image.channel("R");
+  ASSERT_TRUE(red);
+  for (const char* name : {"R", "G", "B", "variance.R"})
+    for (float v : image.channel(name)->pixels)
+      ASSERT_TRUE(std::isfinite(v)) << name;
+  EXPECT_EQ(red->pixels[16 * 32 + 16], 65504.0f);
 }
 
 }  // namespace

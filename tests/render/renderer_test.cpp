@@ -130,8 +130,10 @@ TEST(Renderer, DefaultEmbreeKernelsArePinnedAcrossInstructionSets) {
 
 TEST(Renderer, NanSamplesAreCountedAndNeverReachTheFilm) {
   lr::Scene scene;
+  // A NaN from a texture: the material's own numbers are refused up front (limits_test.cpp)
   lr::Material broken = lr::testing::lambert("broken", 0.5f);
-  broken.emission = lr::RGB(NAN, 1, 1);
+  broken.emission = lr::RGB(1.0f);
+  broken.emissive_texture = std::make_shared<lr::ImageTexture>(1, 1, std::vector<float>{NAN, 1, 1});
   scene.materials = {broken};
   // The quad covers the left half of the view.
   scene.meshes.push_back(lr::testing::quad({-2, -2, 0}, {2, 0, 0}, {0, 4, 0}, "broken"));
