@@ -1,6 +1,7 @@
 # The animator: footsteps to posed, skinned dancers and costume. Knows nothing of rendering.
 add_library(liondance_anim
   asset_io.cpp
+  asset_io_json.cpp
   skeleton.cpp
   ik.cpp
   rhythm.cpp

@@ -60,24 +60,31 @@ int CharacterAsset::joint_index(const std::string& joint_name) const {
 }
 
 std::vector<Mat4f> CharacterAsset::bind_world() const {
-  // Joints may come in any order (glTF does not sort them): resolve parents on demand.
-  std::vector<Mat4f> world(joints.size());
-  std::vector<int> state(joints.size(), 0);  // 0 todo, 1 in progress, 2 done
-  auto resolve = [&](auto&& self, int j) -> void {
-    if (state[j] == 2) return;
-    if (state[j] == 1) throw std::invalid_argument("skin joints form a cycle at " + joints[j].name);
-    state[j] = 1;
-    const int p = joints[j].parent;
-    if (p >= 0) {
-      self(self, p);
-      world[j] = multiply(world[p], joints[j].rest_local);
-    } else {
-      world[j] = joints[j].rest_local;
+  // Joints may come in any order (glTF does not sort them): each chain of parents is walked up
+  // to a resolved joint, then resolved downwards, without recursion (an asset may be deep).
+  const std::size_t n = joints.size();
+  std::vector<Mat4f> world(n);
+  std::vector<int> state(n, 0);  // 0 todo, 1 on the chain being walked, 2 done
+  for (std::size_t j = 0; j < n; ++j) {
+    std::vector<std::size_t> chain;
+    for (int at = int(j); at >= 0 && state[std::size_t(at)] != 2;
+         at = joints[std::size_t(at)].parent) {
+      if (std::size_t(at) >= n)
+        throw std::invalid_argument(name + ": joint \"" + joints[chain.back()].name +
+                                    "\" has a parent out of range");
+      if (state[std::size_t(at)] == 1)
+        throw std::invalid_argument(name + ": skin joints form a cycle at " +
+                                    joints[std::size_t(at)].name);
+      state[std::size_t(at)] = 1;
+      chain.push_back(std::size_t(at));
     }
-    state[j] = 2;
-  };
-  for (std::size_t j = 0; j < joints.size(); ++j)
-    resolve(resolve, static_cast<int>(j));
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const int p = joints[*it].parent;
+      world[*it] =
+          p >= 0 ? multiply(world[std::size_t(p)], joints[*it].rest_local) : joints[*it].rest_local;
+      state[*it] = 2;
+    }
+  }
   return world;
 }
 
