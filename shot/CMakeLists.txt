@@ -3,6 +3,7 @@ add_library(liondance_shot
   field_reader.cpp
   json_source.cpp
   look.cpp
+  pile_overlaps.cpp
   shot.cpp
 )
 add_library(liondance::shot ALIAS liondance_shot)

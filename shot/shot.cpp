@@ -12,13 +12,13 @@
 #include <optional>
 #include <string_view>
 #include <system_error>
-#include <unordered_map>
 #include <vector>
 
 #include "planner/layout.h"
 #include "shot/field_reader.h"
 #include "shot/json_source.h"
 #include "shot/look.h"
+#include "shot/pile_overlaps.h"
 
 namespace liondance::shot {
 
@@ -91,8 +91,6 @@ std::string plural(std::size_t n, const char* word) {
 // The largest position or length in metres a shot may give: the renderer works in float, and
 // a scene wider than this has neither a useful picture nor representable ray offsets.
 constexpr double kMaxMetres = 1e6;
-// The widest plate: larger ones are not poles.
-constexpr double kMaxPileRadius = 100.0;
 
 // The top level's fields; "$schema" and "description" are there for editors and people.
 const std::vector<std::string_view> kTopLevel = {"piles",  "layout",  "lion",       "fps",
@@ -239,9 +237,10 @@ class Reader : public detail::FieldReader {
         });
         field(p, at, "radius", [&](const JsonValue& r, const std::string& rp) {
           pile.radius = positive_number(r, rp);
-          if (pile.radius > kMaxPileRadius)
+          if (!(pile.radius >= detail::kMinPileRadius && pile.radius <= detail::kMaxPileRadius))
             fail(rp, r.line,
-                 "expected at most " + number_text(kMaxPileRadius) + " m, got " + r.text);
+                 "expected a radius in [" + number_text(detail::kMinPileRadius) + ", " +
+                     number_text(detail::kMaxPileRadius) + "] m, got " + r.text);
         });
       }
       piles.push_back(pile);
@@ -250,65 +249,20 @@ class Reader : public detail::FieldReader {
     if (problem_count() == before) check_overlaps(piles, v, pointer);
     return v.elements.size();
   }
-  // Plates may touch but not overlap. Piles go into a uniform grid of cells two largest radii
-  // wide, so only neighbouring cells need a look (65,535 piles in a line stay fast). The
-  // reported pair is the one whose later pile comes first in the file.
+  // Plates may touch but not overlap. The reported pair is the one whose later pile comes
+  // first in the file.
   void check_overlaps(const planner::Piles& piles, const JsonValue& v,
                       const std::string& pointer) const {
-    double max_radius = 0.0;
-    for (const planner::Pile& p : piles)
-      max_radius = std::max(max_radius, p.radius);
-    const double cell = 2.0 * max_radius;
-    // Clamping keeps huge coordinates from overflowing; it only merges far-away cells.
-    auto cell_of = [cell](double coordinate) {
-      double c = std::floor(coordinate / cell);
-      return static_cast<std::int64_t>(std::clamp(c, -1e15, 1e15));
-    };
-    auto key = [](std::int64_t cx, std::int64_t cy) {
-      return static_cast<std::uint64_t>(cx) * 0x9E3779B97F4A7C15ull ^
-             static_cast<std::uint64_t>(cy);
-    };
-    struct Cell {
-      std::int64_t cx, cy;
-      std::vector<std::size_t> piles;
-    };
-    std::unordered_map<std::uint64_t, std::vector<Cell>> grid;
-    for (std::size_t j = 0; j < piles.size(); ++j) {
-      const planner::Pile& b = piles[j];
-      std::int64_t cx = cell_of(b.x), cy = cell_of(b.y);
-      std::size_t first = piles.size();
-      for (std::int64_t dx = -1; dx <= 1; ++dx) {
-        for (std::int64_t dy = -1; dy <= 1; ++dy) {
-          auto it = grid.find(key(cx + dx, cy + dy));
-          if (it == grid.end()) continue;
-          for (const Cell& c : it->second) {
-            if (c.cx != cx + dx || c.cy != cy + dy) continue;
-            for (std::size_t i : c.piles) {
-              const planner::Pile& a = piles[i];
-              if (i < first && std::hypot(a.x - b.x, a.y - b.y) < a.radius + b.radius) first = i;
-            }
-          }
-        }
-      }
-      if (first < piles.size()) {
-        const planner::Pile& a = piles[first];
-        char detail[160];
-        std::snprintf(detail, sizeof detail,
-                      ": centres %.3f m apart, less than the radii %.3f + %.3f",
-                      std::hypot(a.x - b.x, a.y - b.y), a.radius, b.radius);
-        fail(pointer_append(pointer, j), v.elements[j].line,
-             "pile " + std::to_string(j) + " overlaps pile " + std::to_string(first) + " (" +
-                 pointer_append(pointer, first) + ")" + detail);
-      }
-      std::vector<Cell>& bucket = grid[key(cx, cy)];
-      auto it = std::find_if(bucket.begin(), bucket.end(),
-                             [&](const Cell& c) { return c.cx == cx && c.cy == cy; });
-      if (it == bucket.end()) {
-        bucket.push_back({cx, cy, {}});
-        it = bucket.end() - 1;
-      }
-      it->piles.push_back(j);
-    }
+    const auto pair = detail::first_overlap(piles);
+    if (!pair) return;
+    const auto [j, first] = *pair;
+    const planner::Pile &a = piles[first], &b = piles[j];
+    char detail[160];
+    std::snprintf(detail, sizeof detail, ": centres %.3f m apart, less than the radii %.3f + %.3f",
+                  std::hypot(a.x - b.x, a.y - b.y), a.radius, b.radius);
+    fail(pointer_append(pointer, j), v.elements[j].line,
+         "pile " + std::to_string(j) + " overlaps pile " + std::to_string(first) + " (" +
+             pointer_append(pointer, first) + ")" + detail);
   }
 
   // Every index is checked (against the number of piles when it is known); nothing when one

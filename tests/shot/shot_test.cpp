@@ -11,8 +11,12 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
 #include <sstream>
 #include <string>
+
+#include "shot/pile_overlaps.h"
 
 namespace liondance::shot {
 namespace {
@@ -305,11 +309,12 @@ TEST(ShotErrors, ColoursAndPositionsStayRepresentable) {
   EXPECT_EQ(shot.camera.position[2], 1e6);
 }
 
-TEST(ShotErrors, PilesStayWithinAMillionMetres) {
+TEST(ShotErrors, PilesStayWithinAMillionMetresAndSaneRadii) {
   EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 1e7, "y": 0.5,)"), "/piles/1/x", 4);
   EXPECT_SHOT_ERROR(edit(R"({"x": 0.0, "y": 0.5,)", R"({"x": 0.0, "y": -1e300,)"), "/piles/1/y", 4);
   EXPECT_SHOT_ERROR(edit(R"("height": 1.2})", R"("height": 1e9})"), "/piles/3/height", 6);
   EXPECT_SHOT_ERROR(edit(R"("radius": 0.2)", R"("radius": 101)"), "/piles/2/radius", 5);
+  EXPECT_SHOT_ERROR(edit(R"("radius": 0.2)", R"("radius": 1e-300)"), "/piles/2/radius", 5);
 }
 
 TEST(ParseShot, CrlfLineEndingsCountLines) {
@@ -435,6 +440,49 @@ TEST(ShotErrors, OverlapCheckSeesAcrossCellsAndBigPlates) {
   ShotError e = error_of(text);
   EXPECT_EQ(e.pointer(), "/piles/2");
   EXPECT_EQ(e.line(), 4);
+}
+
+// The level grids find what comparing every pair finds, over plates from 1 mm to 100 m.
+TEST(PileOverlaps, SameAnswerAsEveryPair) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int overlapping = 0;
+  for (int round = 0; round < 300; ++round) {
+    planner::Piles piles;
+    const double span = std::pow(10.0, 1 + 3 * unit(random));
+    const int n = 2 + int(random() % 150);
+    for (int i = 0; i < n; ++i) {
+      planner::Pile p;
+      p.x = span * unit(random);
+      p.y = span * unit(random);
+      p.radius = std::pow(10.0, -3 + 4 * std::pow(unit(random), 3)) * (round % 2 ? 1 : 0.1);
+      p.radius = std::clamp(p.radius, detail::kMinPileRadius, detail::kMaxPileRadius);
+      piles.push_back(p);
+    }
+    std::optional<std::pair<std::size_t, std::size_t>> want;
+    for (std::size_t j = 0; j < piles.size() && !want; ++j)
+      for (std::size_t i = 0; i < j && !want; ++i)
+        if (std::hypot(piles[i].x - piles[j].x, piles[i].y - piles[j].y) <
+            piles[i].radius + piles[j].radius)
+          want = std::pair{j, i};
+    EXPECT_EQ(detail::first_overlap(piles), want) << "round " << round;
+    overlapping += want.has_value();
+  }
+  EXPECT_GT(overlapping, 50);
+  EXPECT_LT(overlapping, 250);
+}
+
+// A large plate far off and 65,534 small ones packed in its grid cell took 14.6 s in a single
+// grid of the largest plate's size; the levels keep each look to a few neighbours.
+TEST(PileOverlaps, PackedSmallPlatesBesideALargeOne) {
+  planner::Piles piles;
+  piles.push_back({1e5, 1e5, 1.0, 100.0});
+  const int side = 256;
+  for (int i = 0; i < 65534; ++i)
+    piles.push_back({(i % side) * 0.0021, (i / side) * 0.0021, 1.0, 0.001});
+  EXPECT_FALSE(detail::first_overlap(piles));
+  piles.push_back({1e5 + 150, 1e5, 1.0, 60.0});  // meets the large one
+  EXPECT_EQ(detail::first_overlap(piles), (std::pair<std::size_t, std::size_t>{65535, 0}));
 }
 
 TEST(ShotErrors, LimitsAndCosts) {
