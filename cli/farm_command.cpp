@@ -18,6 +18,7 @@
 
 #include "cli/commands.h"
 #include "cli/number_arg.h"
+#include "core/atomic_file.h"
 #include "farm/assemble.h"
 #include "farm/chunks.h"
 #include "farm/farm_state.h"
@@ -112,9 +113,10 @@ std::optional<shot::Shot> load(const std::string& file) {
 }
 
 void print_status_line(const farm::FarmStatus& st) {
-  std::cout << fmt::format("{} frames: {} done, {} running, {} pending, {} failed, {} missing{}\n",
-                           st.frames.size(), st.done, st.running, st.pending, st.failed, st.missing,
-                           st.assembled ? "; assembled" : "");
+  std::cout << fmt::format(
+      "{} frames: {} done, {} running, {} pending, {} failed, {} missing{}{}\n", st.frames.size(),
+      st.done, st.running, st.pending, st.failed, st.missing,
+      st.stale > 0 ? fmt::format(", {} stale", st.stale) : "", st.assembled ? "; assembled" : "");
 }
 
 // Plans and animates the shot, which caches the plan and the performance in `cache` for the
@@ -240,7 +242,12 @@ int run_submit(const SubmitArgs& a) {
   const fs::path out_dir = pipeline::output_folder(pattern, shot->file);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec) return bad_input("cannot create the output folder " + out_dir.string());
+  if (ec)
+    return bad_input("cannot create the output folder " + out_dir.string() + " (" + ec.message() +
+                     ")");
+  if (const std::string problem = unwritable_folder_problem(out_dir); !problem.empty())
+    return bad_input("cannot write into the output folder " + out_dir.string() + " (" + problem +
+                     "): make it writable, or choose another output pattern in the shot");
 
   // Plan once (cached where every task looks), and check the shot can be produced at all.
   std::unique_ptr<pipeline::Production> production;
@@ -255,6 +262,12 @@ int run_submit(const SubmitArgs& a) {
     return bad_input(std::string("--frames: ") + e.what());
   }
   if (frames.empty()) return bad_input("no frames to render");
+  const std::vector<int> performance = production->all_frames();
+  for (int f : frames)
+    if (f < performance.front() || f > performance.back())
+      return bad_input(fmt::format("{}: frame {} is outside the performance's frames {}-{}",
+                                   a.frames.empty() ? shot->file + ": /output/frames" : "--frames",
+                                   f, performance.front(), performance.back()));
 
   farm::FarmState state;
   state.dir = farm::new_farm_dir(*shot, pattern);
@@ -345,7 +358,7 @@ int run_resubmit(const SubmitArgs& a) {
   int in_flight_frames = 0;
   for (const farm::FrameStatus& f : st.frames) {
     if (!wanted.count(f.frame)) continue;
-    if (f.state == "failed" || f.state == "missing") redo.push_back(f.frame);
+    if (f.state == "failed" || f.state == "missing" || f.state == "stale") redo.push_back(f.frame);
     if (f.state == "running" || f.state == "pending") ++in_flight_frames;
   }
   std::vector<std::string> after_any;

@@ -19,11 +19,14 @@
 
 #include "cli/commands.h"
 #include "cli/number_arg.h"
+#include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "pipeline/frame_check.h"
+#include "pipeline/frame_digest.h"
 #include "pipeline/frame_list.h"
 #include "pipeline/plan_cache.h"
 #include "pipeline/production.h"
+#include "pipeline/render_log.h"
 #include "pipeline/review.h"
 #include "render/colour.h"
 #include "render/embree_scene.h"
@@ -82,7 +85,39 @@ std::vector<render::ImageLayer> chosen_layers(const render::Film& film, const sh
   return out;
 }
 
+// Removes what killed runs left in the folders a render writes to (frames, previews, caches);
+// says so unless quiet.
+void remove_leftovers(const std::vector<std::filesystem::path>& dirs,
+                      std::filesystem::file_time_type run_start, bool quiet) {
+  for (const std::filesystem::path& dir : dirs) {
+    const std::vector<std::filesystem::path> removed = remove_stale_temporaries(dir, run_start);
+    if (removed.empty() || quiet) continue;
+    std::string names;
+    for (std::size_t i = 0; i < removed.size() && i < 3; ++i)
+      names += (i ? ", " : "") + removed[i].filename().string();
+    if (removed.size() > 3) names += fmt::format(", ... ({} in all)", removed.size());
+    std::cerr << fmt::format(
+        "liondance render: removed the temporary files of an earlier run "
+        "that did not finish in {}: {}\n",
+        dir.string(), names);
+  }
+}
+
+// "" when every frame is one of the performance's (start .. start + count - 1), else why not.
+std::string frames_outside(const std::vector<int>& frames, const std::vector<int>& performance) {
+  const int first = performance.front(), last = performance.back();
+  for (int f : frames)
+    if (f < first || f > last)
+      return fmt::format("frame {} is outside the performance's frames {}-{}", f, first, last);
+  return "";
+}
+
+int render_frames(const RenderArgs& args, const pipeline::Production& prod,
+                  const std::vector<int>& frames, const pipeline::ShotDigest& digest,
+                  pipeline::RenderLog& log, bool previews, int threads);
+
 int run_render(const RenderArgs& args) {
+  const auto run_start = std::filesystem::file_time_type::clock::now();
   std::optional<std::uint64_t> threads = parse_count(args.threads);
   if (!threads || *threads > 4096)
     return bad_input("--threads must be in 0..4096, got '" + args.threads + "'");
@@ -126,17 +161,31 @@ int run_render(const RenderArgs& args) {
       return kExitBadInput;
     }
   }
-  auto compression = render::parse_compression(shot.render.compression);
 
   // Plan (cached beside the frames), animate, bind.
   const std::filesystem::path out_dir = pipeline::output_folder(shot.output.pattern, shot.file);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  if (ec) return bad_input("cannot create the output folder " + out_dir.string());
+  if (ec)
+    return bad_input("cannot create the output folder " + out_dir.string() + " (" + ec.message() +
+                     ")");
+  if (const std::string problem = unwritable_folder_problem(out_dir); !problem.empty())
+    return bad_input("cannot write into the output folder " + out_dir.string() + " (" + problem +
+                     "): make it writable, or choose another with --output");
+  const std::filesystem::path log_path =
+      !args.log.empty() ? std::filesystem::path(args.log)
+                        : pipeline::render_log_file(shot.output.pattern, shot.file);
+  std::unique_ptr<pipeline::RenderLog> log;
+  try {
+    log = std::make_unique<pipeline::RenderLog>(log_path);
+  } catch (const pipeline::RenderLogError& e) {
+    return bad_input(e.what());
+  }
+  const std::filesystem::path cache_dir = pipeline::cache_folder(shot.output.pattern, shot.file);
+  remove_leftovers({out_dir, out_dir / "preview", cache_dir}, run_start, args.quiet);
   std::unique_ptr<pipeline::Production> production;
   try {
-    production = std::make_unique<pipeline::Production>(
-        shot, pipeline::cache_folder(shot.output.pattern, shot.file));
+    production = std::make_unique<pipeline::Production>(shot, cache_dir);
   } catch (const shot::ShotError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -146,8 +195,16 @@ int run_render(const RenderArgs& args) {
   }
   const pipeline::Production& prod = *production;
   if (frames.empty()) frames = prod.all_frames();
-  const render::ColourConfig& colour = prod.colour();
-  const render::PreviewView view{shot.output.display, shot.output.view};
+  if (const std::string outside = frames_outside(frames, prod.all_frames()); !outside.empty()) {
+    if (args.frames.empty())
+      std::cerr << shot::ShotError(shot.file, shot.output.frames_pointer, shot.output.frames_line,
+                                   outside)
+                       .what()
+                << "\n";
+    else
+      std::cerr << "liondance render: --frames: " << outside << "\n";
+    return kExitBadInput;
+  }
   const bool previews = !args.no_preview && (args.preview || frames.size() > 1);
   if (previews) {
     // Previews are PNGs (OpenImageIO, a plugin): fail before rendering, not after the first frame.
@@ -159,12 +216,7 @@ int run_render(const RenderArgs& args) {
     }
   }
 
-  const std::filesystem::path log_path =
-      !args.log.empty() ? std::filesystem::path(args.log)
-                        : pipeline::render_log_file(shot.output.pattern, shot.file);
-  std::ofstream log(log_path, std::ios::app);
-  if (!log) return bad_input("cannot open the log " + log_path.string());
-  const std::vector<std::string> channels = pipeline::expected_channels(shot.render);
+  const pipeline::ShotDigest digest(shot, pipeline::executable_digest());
   if (!args.quiet)
     std::cerr << fmt::format(
         "liondance render: {}: {} steps, {:.2f} s, plan {}, animation {}; {} frames ({})\n",
@@ -172,6 +224,23 @@ int run_render(const RenderArgs& args) {
         prod.performance_from_cache() ? "cached" : "computed", frames.size(),
         pipeline::format_frame_list(frames));
 
+  try {
+    return render_frames(args, prod, frames, digest, *log, previews, int(*threads));
+  } catch (const pipeline::RenderLogError& e) {
+    std::cerr << "liondance render: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+int render_frames(const RenderArgs& args, const pipeline::Production& prod,
+                  const std::vector<int>& frames, const pipeline::ShotDigest& digest,
+                  pipeline::RenderLog& log, bool previews, int threads) {
+  const shot::Shot& shot = prod.shot();
+  const render::ColourConfig& colour = prod.colour();
+  const render::PreviewView view{shot.output.display, shot.output.view};
+  const std::vector<std::string> channels = pipeline::expected_channels(shot.render);
+  const std::filesystem::path out_dir = pipeline::output_folder(shot.output.pattern, shot.file);
+  const auto compression = render::parse_compression(shot.render.compression);
   const auto range_start = std::chrono::steady_clock::now();
   double rendered_seconds = 0;
   int rendered = 0, skipped = 0;
@@ -180,14 +249,15 @@ int run_render(const RenderArgs& args) {
     const int frame = frames[i];
     const std::filesystem::path path = prod.frame_path(frame);
     const std::filesystem::path png = pipeline::preview_path(path);
+    const pipeline::FrameDigest expected = digest.frame(frame);
     if (args.resume) {
       const pipeline::FrameCheck check =
-          pipeline::check_frame(path, shot.render.width, shot.render.height, channels);
+          pipeline::check_frame(path, shot.render.width, shot.render.height, channels, &expected);
       if (check.ok) {
         ++skipped;
-        log << nlohmann::json{{"frame", frame}, {"file", path.string()}, {"status", "complete"}}
-                   .dump()
-            << "\n";
+        log.write_line(
+            nlohmann::json{{"frame", frame}, {"file", path.string()}, {"status", "complete"}}
+                .dump());
         if (previews) {
           if (!std::filesystem::exists(png)) {
             std::filesystem::create_directories(png.parent_path());
@@ -198,15 +268,23 @@ int run_render(const RenderArgs& args) {
         if (!args.quiet) std::cerr << fmt::format("frame {}: complete, skipped\n", frame);
         continue;
       }
-      if (check.problem != "missing" && !args.quiet)
+      if (check.stale && !args.quiet) {
+        const std::string spp =
+            check.samples_per_pixel > 0 && check.samples_per_pixel != shot.render.spp
+                ? fmt::format("; spp {}, now {}", check.samples_per_pixel, shot.render.spp)
+                : "";
+        std::cerr << fmt::format("frame {}: {} is stale ({}{}), rendering again\n", frame,
+                                 path.string(), check.problem.substr(7), spp);
+      } else if (check.problem != "missing" && !args.quiet) {
         std::cerr << fmt::format("frame {}: {} ({}), rendering again\n", frame, path.string(),
                                  check.problem);
+      }
     }
     std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
 
     const auto t0 = std::chrono::steady_clock::now();
     const render::Scene scene = prod.scene(frame);
-    const render::RenderSettings settings = prod.settings(frame, int(*threads));
+    const render::RenderSettings settings = prod.settings(frame, threads);
     // A fresh Renderer per frame: a refitted BVH could order equal hits differently from a
     // freshly built one, and a frame alone must equal the same frame in a range.
     render::Renderer renderer;
@@ -234,7 +312,9 @@ int run_render(const RenderArgs& args) {
     metadata.strings = {{"liondance:shot", std::filesystem::path(shot.file).filename().string()},
                         {"liondance:planKey", pipeline::plan_key(shot.planner)},
                         {"liondance:ocioConfig", colour.source()},
-                        {"liondance:embree", render::default_embree_config()}};
+                        {"liondance:embree", render::default_embree_config()},
+                        {pipeline::kFrameDigestAttribute, expected.value()},
+                        {pipeline::kFrameDigestPartsAttribute, expected.text()}};
     render::write_exr(path, settings.width, settings.height, chosen_layers(result.film, shot),
                       metadata, *compression);
     if (previews) {
@@ -249,18 +329,17 @@ int run_render(const RenderArgs& args) {
     rendered_seconds += seconds;
     ++rendered;
     const double trace = std::max(result.stats.render_seconds, 1e-9);
-    log << nlohmann::json{{"frame", frame},
-                          {"file", path.string()},
-                          {"status", "rendered"},
-                          {"seconds", seconds},
-                          {"spp", settings.spp},
-                          {"rays_per_second", double(result.stats.rays) / trace},
-                          {"nan_samples", result.stats.nan_samples},
-                          {"peak_memory_mb", peak_memory_mb()},
-                          {"host", host_name()}}
-               .dump()
-        << "\n";
-    log.flush();
+    log.write_line(nlohmann::json{{"frame", frame},
+                                  {"file", path.string()},
+                                  {"status", "rendered"},
+                                  {"seconds", seconds},
+                                  {"spp", settings.spp},
+                                  {"rays_per_second", double(result.stats.rays) / trace},
+                                  {"nan_samples", result.stats.nan_samples},
+                                  {"peak_memory_mb", peak_memory_mb()},
+                                  {"host", host_name()},
+                                  {"digest", expected.value()}}
+                       .dump());
   }
 
   std::string review;

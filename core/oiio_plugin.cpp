@@ -190,6 +190,8 @@ class OiioCodec final : public Codec {
     settings.set_format(OIIO::TypeDesc::HALF);
     settings.attribute("compression", "zip");
     if (!colour_space.empty()) settings.attribute("oiio:ColorSpace", colour_space);
+    // The file may be a temporary without the .exr extension (render/output_file.h).
+    settings.attribute("maketx:fileformatname", "exr");
     if (!OIIO::ImageBufAlgo::make_texture(OIIO::ImageBufAlgo::MakeTxTexture, source, file.string(),
                                           settings))
       throw std::runtime_error(OIIO::geterror());

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/atomic_file.h"
+#include "farm/status.h"
 #include "pipeline/frame_check.h"
 #include "pipeline/frame_list.h"
 #include "pipeline/production.h"
@@ -169,12 +170,15 @@ Manifest assemble(const FarmState& state, std::ostream& out) {
   for (int f : frames)
     names[f] = pipeline::frame_file(state.pattern, state.shot, f).filename().string();
   const std::map<int, RenderRecord> records = read_render_logs(render_logs(state), names);
+  const pipeline::ShotDigest digest = farm_digest(state, shot);
   int bad = 0;
   for (int f : frames) {
     ManifestFrame mf;
     mf.frame = f;
     mf.file = pipeline::frame_file(state.pattern, state.shot, f).string();
-    const pipeline::FrameCheck c = pipeline::check_frame(mf.file, m.width, m.height, m.channels);
+    const pipeline::FrameDigest expected = digest.frame(f);
+    const pipeline::FrameCheck c =
+        pipeline::check_frame(mf.file, m.width, m.height, m.channels, &expected);
     mf.ok = c.ok;
     mf.problem = c.problem;
     mf.pixel_hash = c.pixel_hash;

@@ -1,8 +1,8 @@
 #pragma once
 // The step after every render task: check each frame of the farm (a complete EXR of the
-// expected size and channels), write a preview per frame, the preview movie and the contact
-// sheet, and a manifest: per frame its file, the hash of its pixels, the seconds it took and
-// the host that rendered it (from the tasks' render logs).
+// expected size and channels, rendered with the shot and binary the farm has now), write a preview
+// per frame, the preview movie and the contact sheet, and a manifest: per frame its file, the hash
+// of its pixels, the seconds it took and the host that rendered it (from the tasks' render logs).
 
 #include <cstdint>
 #include <filesystem>

@@ -44,7 +44,7 @@ std::string render_script(const FarmState& state, const Submission& sub) {
       "# liondance farm: render tasks of {} (submission {}, written by `liondance farm`).\n"
       "# Task i renders chunk i with --resume: a retry or a requeue only fills the gaps.\n"
       "# Slurm gives the task in SLURM_ARRAY_TASK_ID; the local engine in LIONDANCE_TASK_ID.\n",
-      pipeline::shot_name(state.shot), sub.number);
+      comment_text(pipeline::shot_name(state.shot)), sub.number);
   directive(s, "--job-name", shot_label(state));
   directive(s, "--array", array_spec(sub.chunks.size(), sub.max_running));
   directive(s, "--cpus-per-task", std::to_string(sub.cpus_per_task));
@@ -89,7 +89,7 @@ std::string assemble_script(const FarmState& state) {
   s += fmt::format(
       "# liondance farm: assemble {} once every render task succeeded: check each frame,\n"
       "# write the previews, the movie, the contact sheet and the manifest.\n",
-      pipeline::shot_name(state.shot));
+      comment_text(pipeline::shot_name(state.shot)));
   directive(s, "--job-name", shot_label(state) + "-assemble");
   directive(s, "--output", slurm_filename(state.logs().string()) + "/assemble-%j.log");
   s += "set -u\n";
@@ -139,14 +139,21 @@ std::string submit_script(const FarmState& state, const Submission& sub,
   std::vector<std::string> array{"sbatch"};
   for (const std::string& a : array_sbatch_args(state, sub))
     array.push_back(a);
-  std::vector<std::string> assemble{"sbatch"};
-  for (const std::string& a : assemble_sbatch_args(state, "ARRAY_JOB", after_any))
-    assemble.push_back(a);
-  // The array's id goes where the placeholder is: outside the quotes.
-  std::string assemble_line = shell_command(assemble);
-  const std::string placeholder = "afterok:ARRAY_JOB";
-  const std::size_t at = assemble_line.find(placeholder);
-  if (at != std::string::npos) assemble_line.replace(at, placeholder.size(), "afterok:\"$array\"");
+  // The array's id goes into our own --dependency word, outside the quotes; found by position
+  // (the first word that starts so), never by a search through the quoted text of paths.
+  const std::string placeholder = "--dependency=afterok:ARRAY_JOB";
+  std::string assemble_line = "sbatch";
+  bool placed = false;
+  for (const std::string& a : assemble_sbatch_args(state, "ARRAY_JOB", after_any)) {
+    assemble_line += ' ';
+    if (!placed && a.compare(0, placeholder.size(), placeholder) == 0) {
+      assemble_line += "--dependency=afterok:\"$array\"";
+      if (a.size() > placeholder.size()) assemble_line += shell_quote(a.substr(placeholder.size()));
+      placed = true;
+    } else {
+      assemble_line += shell_command({a});
+    }
+  }
   std::string s = "#!/bin/bash\n";
   s += fmt::format(
       "# How submission {} of this farm was submitted (liondance farm): the render array,\n"

@@ -14,6 +14,27 @@ std::string shell_quote(std::string_view text) {
   return out;
 }
 
+std::string comment_text(std::string_view text) {
+  static const char* kHex = "0123456789abcdef";
+  std::string out;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\\')
+      out += "\\\\";
+    else if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else if (u < 0x20 || u == 0x7f)
+      out += std::string("\\x") + kHex[u >> 4] + kHex[u & 15];
+    else
+      out += c;
+  }
+  return out;
+}
+
 std::string shell_command(const std::vector<std::string>& argv) {
   std::string out;
   for (const std::string& a : argv) {

@@ -13,6 +13,7 @@
 #include "farm/assemble.h"
 #include "farm/slurm.h"
 #include "pipeline/frame_check.h"
+#include "pipeline/frame_digest.h"
 #include "pipeline/frame_list.h"
 #include "pipeline/production.h"
 
@@ -92,6 +93,10 @@ std::string tail_lines(const fs::path& file, int lines) {
   for (const std::string& l : last)
     out += l + "\n";
   return out;
+}
+
+pipeline::ShotDigest farm_digest(const FarmState& state, const shot::Shot& shot) {
+  return pipeline::ShotDigest(shot, pipeline::file_digest(state.liondance));
 }
 
 FarmStatus farm_status(const FarmState& state, const shot::Shot& shot) {
@@ -189,12 +194,14 @@ FarmStatus farm_status(const FarmState& state, const shot::Shot& shot) {
 
   // Frames: on disk first, else what their latest task is doing.
   const std::vector<std::string> channels = pipeline::expected_channels(shot.render);
+  const pipeline::ShotDigest digest = farm_digest(state, shot);
   for (int f : pipeline::parse_frame_list(state.frames)) {
     FrameStatus fs_;
     fs_.frame = f;
     fs_.file = pipeline::frame_file(state.pattern, state.shot, f);
+    const pipeline::FrameDigest expected = digest.frame(f);
     const pipeline::FrameCheck c =
-        pipeline::check_frame(fs_.file, shot.render.width, shot.render.height, channels);
+        pipeline::check_frame(fs_.file, shot.render.width, shot.render.height, channels, &expected);
     const auto tasks = frame_tasks.find(f);
     const TaskStatus* task = tasks == frame_tasks.end() ? nullptr : &st.tasks[tasks->second.back()];
     if (task) fs_.task = task->id;
@@ -207,6 +214,9 @@ FarmStatus farm_status(const FarmState& state, const shot::Shot& shot) {
       if (task && task->state == "NO_ANSWER") {
         fs_.state = "unknown";
         ++st.unknown;
+      } else if (c.stale && (!task || !in_flight(task->state))) {
+        fs_.state = "stale";
+        ++st.stale;
       } else if (!task || task->state == "UNKNOWN" || task->state == "NOT_SUBMITTED") {
         fs_.state = "missing";
         ++st.missing;
@@ -243,8 +253,9 @@ std::string format_status(const FarmStatus& st, int log_lines) {
   if (!st.slurm_problem.empty())
     out += "warning: Slurm did not answer (" + st.slurm_problem +
            "): states of tasks without an exit record are unknown\n";
-  out += fmt::format("frames: {} done, {} running, {} pending, {} failed, {} missing{}\n", st.done,
-                     st.running, st.pending, st.failed, st.missing,
+  out += fmt::format("frames: {} done, {} running, {} pending, {} failed, {} missing{}{}\n",
+                     st.done, st.running, st.pending, st.failed, st.missing,
+                     st.stale > 0 ? fmt::format(", {} stale", st.stale) : "",
                      st.unknown > 0 ? fmt::format(", {} unknown", st.unknown) : "");
   for (const SubmissionStatus& ss : st.submissions) {
     std::map<std::string, int> counts;
@@ -293,7 +304,7 @@ std::string format_status(const FarmStatus& st, int log_lines) {
   std::string not_done;
   int listed = 0;
   for (const FrameStatus& f : st.frames)
-    if (f.state == "failed" || f.state == "missing") {
+    if (f.state == "failed" || f.state == "missing" || f.state == "stale") {
       if (listed++ < 8)
         not_done += f.problem == f.state
                         ? fmt::format("  frame {} {}\n", f.frame, f.state)
@@ -349,6 +360,7 @@ std::string status_json(const FarmStatus& st) {
                {"pending", st.pending},
                {"failed", st.failed},
                {"missing", st.missing},
+               {"stale", st.stale},
                {"unknown", st.unknown},
                {"slurm_problem", st.slurm_problem},
                {"assembled", st.assembled},

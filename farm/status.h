@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "farm/farm_state.h"
+#include "pipeline/frame_digest.h"
 #include "shot/shot.h"
 
 namespace liondance::farm {
@@ -33,7 +34,9 @@ struct TaskStatus {
 struct FrameStatus {
   int frame = 0;
   std::filesystem::path file;
-  std::string state;    // "done", "running", "pending", "failed", "missing", "unknown"
+  // "done", "running", "pending", "failed", "missing", "unknown"; "stale": whole, but rendered
+  // with other settings, shot, assets or build than the farm's now (and no task renders it).
+  std::string state;
   std::string problem;  // check_frame's, for frames not done ("missing", "truncated ...")
   std::string task;     // the task that renders (rendered) it, "" when none
   std::uint64_t pixel_hash = 0;
@@ -57,14 +60,18 @@ struct FarmStatus {
   std::vector<FrameStatus> frames;
   std::vector<TaskStatus> tasks;
   std::vector<SubmissionStatus> submissions;
-  int done = 0, running = 0, pending = 0, failed = 0, missing = 0;
+  int done = 0, running = 0, pending = 0, failed = 0, missing = 0, stale = 0;
   int unknown = 0;            // frames of tasks Slurm could not be asked about
   std::string slurm_problem;  // why Slurm did not answer ("" when it did, or was not asked)
   bool assembled = false;     // the manifest says every frame was verified
   std::filesystem::path manifest;
 };
 
-// Reads the disk (every frame is checked) and asks Slurm about the farm's jobs.
+// What the farm's frames must record (pipeline/frame_digest.h): the shot as it is now, rendered
+// by the farm's binary (state.liondance).
+pipeline::ShotDigest farm_digest(const FarmState& state, const shot::Shot& shot);
+
+// Reads the disk (every frame is checked, its digest too) and asks Slurm about the farm's jobs.
 FarmStatus farm_status(const FarmState& state, const shot::Shot& shot);
 
 // A task state that counts as a failure (FAILED, CANCELLED, TIMEOUT, NODE_FAIL, NO_RECORD, ...).

@@ -4,7 +4,9 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputPart.h>
+#include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfMultiPartInputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
 
 #include <algorithm>
 #include <memory>
@@ -27,7 +29,7 @@ std::vector<std::string> expected_channels(const shot::RenderInput& render) {
 }
 
 FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
-                       const std::vector<std::string>& channels) {
+                       const std::vector<std::string>& channels, const FrameDigest* expected) {
   FrameCheck out;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -47,6 +49,14 @@ FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
     for (int part = 0; part < file->parts(); ++part) {
       const Imf::Header& header = file->header(part);
       const Imath::Box2i window = header.dataWindow();
+      if (part == 0) {
+        if (const auto* a =
+                header.findTypedAttribute<Imf::StringAttribute>(kFrameDigestPartsAttribute))
+          out.digest_parts = a->value();
+        if (const auto* a =
+                header.findTypedAttribute<Imf::IntAttribute>("liondance:samplesPerPixel"))
+          out.samples_per_pixel = a->value();
+      }
       const int w = window.max.x - window.min.x + 1, hgt = window.max.y - window.min.y + 1;
       if (part == 0 && (w != width || hgt != height)) {
         out.problem = std::to_string(w) + "x" + std::to_string(hgt) + ", expected " +
@@ -80,8 +90,16 @@ FrameCheck check_frame(const std::filesystem::path& path, int width, int height,
       out.problem = "channel " + c + " missing";
       return out;
     }
-  out.ok = true;
   out.pixel_hash = h.value();
+  if (expected) {
+    const std::string why = stale_reason(*expected, out.digest_parts);
+    if (!why.empty()) {
+      out.stale = true;
+      out.problem = "stale: " + why;
+      return out;
+    }
+  }
+  out.ok = true;
   return out;
 }
 

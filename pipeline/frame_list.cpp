@@ -8,11 +8,16 @@ namespace liondance::pipeline {
 
 namespace {
 
-// A non-negative whole number filling all of `s`.
+// A non-negative whole number filling all of `s` (digits only).
 bool parse_number(std::string_view s, std::int64_t& out) {
-  if (s.empty() || s.size() > 9) return false;
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string_view::npos) return false;
+  // More digits than any int64: too large all the same.
+  if (s.size() > 18) {
+    out = std::int64_t(kMaxFrameNumber) + 1;
+    return true;
+  }
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size() && out >= 0;
+  return ec == std::errc() && end == s.data() + s.size();
 }
 
 std::string_view trim(std::string_view s) {
@@ -45,6 +50,7 @@ std::vector<int> parse_frame_list(const std::string& text, std::size_t max_frame
     if (x != std::string_view::npos && !parse_number(item.substr(x + 1), step))
       bad("the step after 'x' must be a whole number");
     if (step < 1) bad("the step must be at least 1");
+    if (step > kMaxFrameNumber) bad("the step must be at most " + std::to_string(kMaxFrameNumber));
     // A '-' after the first character separates the range (frames are non-negative).
     const std::size_t dash = range.find('-', 1);
     if (dash == std::string_view::npos) {
@@ -58,6 +64,9 @@ std::vector<int> parse_frame_list(const std::string& text, std::size_t max_frame
           !parse_number(range.substr(dash + 1), last))
         bad("expected a range A-B of frame numbers");
     }
+    for (std::int64_t f : {first, last})
+      if (f > kMaxFrameNumber)
+        bad("frame numbers must be at most " + std::to_string(kMaxFrameNumber));
     const std::int64_t dir = last >= first ? 1 : -1;
     for (std::int64_t f = first; dir > 0 ? f <= last : f >= last; f += dir * step) {
       auto [it, fresh] = seen.emplace(int(f), name);

@@ -3,6 +3,7 @@
 // directory: fork + exec (no shell, so no quoting), stdout and stderr captured through files.
 
 #include <fcntl.h>
+#include <grp.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,10 +57,16 @@ struct Result {
   std::string err;
 };
 
+// How to run it: as this user, or as an unprivileged one (nobody) when this one is root, whom
+// file permissions do not stop. The exit status kCannotDropPrivileges says that failed.
+enum class As { kThisUser, kUnprivileged };
+inline constexpr As kUnprivileged = As::kUnprivileged;
+inline constexpr int kCannotDropPrivileges = 125;
+
 // Starts `liondance ARGS...` in `cwd` without waiting (`program`: another copy of it); stdout
 // and stderr go to cwd/.stdout and cwd/.stderr. Returns the child's pid (or -1).
 inline pid_t start(const fs::path& cwd, const std::vector<std::string>& args,
-                   const std::string& program = LIONDANCE_BINARY) {
+                   const std::string& program = LIONDANCE_BINARY, As as = As::kThisUser) {
   const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
   std::vector<std::string> argv_storage{program};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
@@ -75,6 +82,12 @@ inline pid_t start(const fs::path& cwd, const std::vector<std::string>& args,
     if (out < 0 || err < 0 || chdir(cwd.c_str()) != 0) _exit(127);
     dup2(out, STDOUT_FILENO);
     dup2(err, STDERR_FILENO);
+    if (as == As::kUnprivileged && geteuid() == 0) {
+      const gid_t nogroup = 65534;
+      const uid_t nobody = 65534;
+      if (setgroups(0, nullptr) != 0 || setgid(nogroup) != 0 || setuid(nobody) != 0)
+        _exit(kCannotDropPrivileges);
+    }
     execv(argv[0], argv.data());
     _exit(127);
   }
@@ -83,9 +96,9 @@ inline pid_t start(const fs::path& cwd, const std::vector<std::string>& args,
 
 // `liondance ARGS...` with `cwd` as the working directory.
 inline Result run(const fs::path& cwd, const std::vector<std::string>& args,
-                  const std::string& program = LIONDANCE_BINARY) {
+                  const std::string& program = LIONDANCE_BINARY, As as = As::kThisUser) {
   const fs::path out_path = cwd / ".stdout", err_path = cwd / ".stderr";
-  const pid_t pid = start(cwd, args, program);
+  const pid_t pid = start(cwd, args, program, as);
   Result r;
   int status = 0;
   if (pid < 0 || waitpid(pid, &status, 0) != pid) return r;

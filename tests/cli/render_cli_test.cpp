@@ -7,13 +7,16 @@
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include "pipeline/frame_check.h"
+#include "pipeline/frame_digest.h"
 #include "render/embree_scene.h"
 #include "tests/cli/cli_runner.h"
 
@@ -190,6 +193,179 @@ TEST(RenderCli, CopiesOfTheSameBuildShareTheCachesOtherBuildsDoNot) {
   EXPECT_TRUE(contains(rebuilt, "plan computed, animation computed")) << rebuilt;
   for (const char* f : {"out/tiny.0001.exr", "out/tiny.0002.exr", "out/tiny.0003.exr"})
     pixels_of(dir / f);  // each a whole frame
+}
+
+// --resume keeps only frames rendered with the same settings: after spp 16 -> 4 each frame is
+// rendered again and says why; the same settings skip; a change of the sun's colour in the
+// shot file re-renders too.
+TEST(RenderCli, ResumeRendersStaleFramesAgain) {
+  TempDir dir;
+  const std::string shot = R"({
+    "layout": {"kind": "quincunx", "seed": 2}, "fps": 12,
+    "render": {"width": 48, "height": 27, "spp": 16, "bounces": 2},
+    "lighting": {"sun": {"colour": [1.0, 0.8, 0.58]}},
+    "output": {"pattern": "out/<shot>.####.exr"}})";
+  write_file(dir / "tiny.json", shot);
+  Result r = run(dir.path(), {"render", "tiny.json", "--frames", "1-2", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  auto spp_of = [&](const char* file) {
+    Imf::InputFile exr((dir / file).c_str());
+    const auto* a = exr.header().findTypedAttribute<Imf::IntAttribute>("liondance:samplesPerPixel");
+    return a ? a->value() : -1;
+  };
+  EXPECT_EQ(spp_of("out/tiny.0001.exr"), 16);
+  {
+    Imf::InputFile exr((dir / "out/tiny.0001.exr").c_str());
+    const auto* d =
+        exr.header().findTypedAttribute<Imf::StringAttribute>(pipeline::kFrameDigestAttribute);
+    ASSERT_TRUE(d) << "each frame records its digest";
+    EXPECT_EQ(d->value().size(), 16u);
+  }
+
+  r = run(dir.path(),
+          {"render", "tiny.json", "--frames", "1-2", "--spp", "4", "--resume", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "2 frames rendered, 0 already complete")) << describe(r);
+  EXPECT_TRUE(contains(r.err,
+                       "frame 1: out/tiny.0001.exr is stale (rendered with other render "
+                       "settings; spp 16, now 4), rendering again"))
+      << r.err;
+  EXPECT_EQ(spp_of("out/tiny.0001.exr"), 4);
+  EXPECT_EQ(spp_of("out/tiny.0002.exr"), 4);
+
+  r = run(dir.path(), {"render", "tiny.json", "--frames", "1-2", "--spp", "4", "--resume",
+                       "--no-preview", "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "0 frames rendered, 2 already complete")) << describe(r);
+
+  std::string bluer = shot;
+  bluer.replace(bluer.find("0.58]"), 5, "0.90]");
+  write_file(dir / "tiny.json", bluer);
+  r = run(dir.path(),
+          {"render", "tiny.json", "--frames", "1-2", "--spp", "4", "--resume", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "2 frames rendered, 0 already complete")) << describe(r);
+  EXPECT_TRUE(contains(r.err,
+                       "frame 2: out/tiny.0002.exr is stale (rendered with other "
+                       "lighting), rendering again"))
+      << r.err;
+}
+
+// A log that cannot be written is an error naming it, not a quietly short log.
+TEST(RenderCli, ALogWriteFailureIsAnError) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  const Result r =
+      run(dir.path(), {"render", "tiny.json", "--frames", "1", "--log", "/dev/full", "-q"});
+  EXPECT_EQ(r.code, 1) << describe(r);
+  EXPECT_TRUE(contains(r.err, "cannot write to the log /dev/full: No space left on device"))
+      << describe(r);
+}
+
+// A half line left by a crashed run is ended: every later line is whole JSON.
+TEST(RenderCli, ALogsHalfLineIsNotAppendedOnto) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  fs::create_directories(dir / "out");
+  write_file(dir / "out/tiny.render.jsonl", R"({"frame": 1, "file": "out/tiny.00)");
+  const Result r = run(dir.path(), {"render", "tiny.json", "--frames", "2", "-q"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  std::istringstream in(read_file(dir / "out/tiny.render.jsonl"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(line);
+  ASSERT_EQ(lines.size(), 2u) << read_file(dir / "out/tiny.render.jsonl");
+  EXPECT_EQ(lines[0], R"({"frame": 1, "file": "out/tiny.00)");
+  EXPECT_EQ(nlohmann::json::parse(lines[1])["frame"], 2);
+}
+
+// Leftovers of a render killed at the rename (today's name and the old one ending in .exr)
+// are removed by the next run in the folder; a folder compare never takes a temporary for a
+// frame.
+TEST(RenderCli, LeftoverTemporariesAreRemovedAndNotCompared) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  fs::create_directories(dir / "out");
+  const fs::path old_name = dir / "out/.tiny.0009.exr.tmp.Ab12Cd.exr";
+  const fs::path new_name = dir / "out/.tiny.0002.exr.tmp.Zz99Yy";
+  for (const fs::path& p : {old_name, new_name}) {
+    write_file(p, "half a frame");
+    fs::last_write_time(p, fs::file_time_type::clock::now() - std::chrono::minutes(5));
+  }
+  Result r = run(dir.path(), {"render", "tiny.json", "--frames", "1", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_FALSE(fs::exists(old_name));
+  EXPECT_FALSE(fs::exists(new_name));
+  EXPECT_TRUE(contains(r.err, "removed the temporary files of an earlier run")) << r.err;
+  EXPECT_TRUE(contains(r.err, ".tiny.0009.exr.tmp.Ab12Cd.exr")) << r.err;
+
+  r = run(dir.path(), {"render", "tiny.json", "--frames", "1", "--no-preview", "--output",
+                       "ref/<shot>.####.exr"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  write_file(dir / "out/.tiny.0001.exr.tmp.Qq11Ww", "a frame being written");
+  r = run(dir.path(), {"compare", "out", "ref"});
+  EXPECT_EQ(r.code, 0) << describe(r);
+  EXPECT_FALSE(contains(r.out + r.err, "missing")) << describe(r);
+}
+
+TEST(RenderCli, FramesOutsideThePerformanceOrBeyondTheLimitAreBadInput) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  Result r = run(dir.path(), {"render", "tiny.json", "--frames", "9999"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "--frames: frame 9999 is outside the performance's frames 1-"))
+      << describe(r);
+  EXPECT_FALSE(fs::exists(dir / "out/tiny.9999.exr"));
+  write_file(dir / "shot-frames.json", R"({
+    "layout": {"kind": "quincunx", "seed": 2}, "fps": 12,
+    "render": {"width": 96, "height": 54, "spp": 4, "bounces": 3},
+    "output": {"pattern": "out/<shot>.####.exr", "frames": "0-2"}})");
+  r = run(dir.path(), {"render", "shot-frames.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err,
+                       "shot-frames.json:4: /output/frames: frame 0 is outside the "
+                       "performance's frames 1-"))
+      << describe(r);
+  r = run(dir.path(), {"render", "tiny.json", "--frames", "3000000000"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "frame numbers must be at most 999999999")) << describe(r);
+}
+
+// An output folder the user cannot write into is a sentence, before any planning. Tests run as
+// root here, whom permissions do not stop: the command then runs as nobody.
+TEST(RenderCli, AnUnwritableOutputFolderIsASentenceBeforePlanning) {
+  TempDir dir;
+  fs::permissions(dir.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec);
+  write_file(dir / "tiny.json", R"({
+    "layout": {"kind": "quincunx", "seed": 2}, "fps": 12,
+    "render": {"width": 96, "height": 54, "spp": 4, "bounces": 3},
+    "output": {"pattern": "ro/<shot>.####.exr"}})");
+  fs::create_directories(dir / "ro");
+  fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec |
+                                  fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec);
+  Result r = run(dir.path(), {"render", "tiny.json"}, LIONDANCE_BINARY, kUnprivileged);
+  if (r.code == kCannotDropPrivileges) GTEST_SKIP() << "cannot run as nobody here";
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err,
+                       "liondance render: cannot write into the output folder ro "
+                       "(Permission denied): make it writable, or choose another with "
+                       "--output"))
+      << describe(r);
+  EXPECT_FALSE(contains(r.err, "filesystem error")) << describe(r);
+  EXPECT_FALSE(contains(r.err, "steps")) << "nothing planned: " << describe(r);
+
+  // Folders no one may write into, root included.
+  r = run(dir.path(), {"render", "tiny.json", "--output", "/proc/<shot>.####.exr"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "liondance render: cannot write into the output folder /proc ("))
+      << describe(r);
+  write_file(dir / "file", "not a folder");
+  r = run(dir.path(), {"render", "tiny.json", "--output", "file/out/<shot>.####.exr"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "cannot create the output folder file/out (Not a directory)"))
+      << describe(r);
 }
 
 TEST(RenderCli, BadShotFieldsAndFrameListsExit2NamingTheField) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "tests/temp_dir.h"
 
@@ -100,6 +101,25 @@ TEST(ImageIo, MipMappedTextureIsLookedUpThroughTheCache) {
   EXPECT_NEAR(rgb[2], 1.0f, 1e-3);
   EXPECT_FALSE(cache->open(dir / "none.exr", error));
   EXPECT_FALSE(error.empty());
+}
+
+// The texture cache writes through a temporary without the .exr extension
+// (core/atomic_file.h): the format is given, not guessed from the name.
+TEST(ImageIo, ATextureIsWrittenAsEXRWhateverTheFilesName) {
+  test_support::TempDir dir;
+  const auto file = dir / ".t.exr.tmp.Ab12Cd";
+  codec().write_texture(constant(16, 16, 0.25f, 0.5f, 1.0f), file, "");
+  auto cache = codec().texture_cache(64.0f);
+  std::string error;
+  void* handle = cache->open(file, error);
+  ASSERT_TRUE(handle) << error;
+  float rgb[3];
+  cache->lookup(handle, Wrap::kRepeat, Wrap::kClamp, 0.3f, 0.7f, 0.01f, 0.0f, 0.0f, 0.01f, rgb);
+  EXPECT_NEAR(rgb[1], 0.5f, 1e-3);
+  std::ifstream in(file, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  EXPECT_EQ(std::string(magic, 4), std::string("\x76\x2f\x31\x01", 4)) << "an OpenEXR file";
 }
 
 }  // namespace

@@ -119,6 +119,20 @@ TEST(FarmLocal, AnEvilNameRendersAssemblesResubmitsAndHarmsNothing) {
   EXPECT_TRUE(ws.unharmed());
 }
 
+// The shot's name goes into the scripts' comment lines: a newline in it starts no command when
+// the local engine runs them (nor under Slurm: the same scripts).
+TEST(FarmLocal, ANewlineInTheShotNameRunsNothing) {
+  TempDir root;
+  const std::string name = "evil\ntouch pwned\n";
+  write_file(root / (name + ".json"), kTinyShot);
+  const Result r = run(root.path(), {"farm", "submit", name + ".json", "--frames", "1-2", "--chunk",
+                                     "2", "--engine", "local", "--cpus-per-task", "1"});
+  EXPECT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "2 done")) << describe(r);
+  EXPECT_FALSE(fs::exists(root / "pwned")) << "the name's second line ran";
+  EXPECT_TRUE(fs::exists(root / "out" / (name + ".0002.exr")));
+}
+
 TEST(FarmLocal, ADryRunWritesTheScriptsAndPrintsTheSbatchCommands) {
   EvilWorkspace ws;
   const Result r =

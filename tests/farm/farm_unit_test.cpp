@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/process.h"
 #include "farm/assemble.h"
@@ -172,6 +173,81 @@ TEST(FarmScripts, TheTaskScriptPassesEveryPathThroughUnharmed) {
   const Captured none = run_capture({"bash", script.string()});
   EXPECT_EQ(none.status, 2);
   EXPECT_NE(none.err.find("no chunk"), std::string::npos);
+}
+
+// A newline in the shot's name must not end the comment it is written into: each script, run
+// by bash as Slurm or the local engine would, runs no line of the name.
+TEST(FarmScripts, ANewlineInTheShotNameRunsNothing) {
+  TempDir root;
+  FarmState s = evil_state(root.path());
+  const std::string name = "s\ntouch pwned\n#SBATCH --wrap=x\r\\n";
+  s.shot = (fs::path(s.workdir) / (name + ".json")).string();
+  Submission sub;
+  sub.number = 1;
+  sub.array_job = "5";
+  sub.chunks = {"1-4"};
+  write_scripts(s, sub, {"12"});
+  // The header (comments and #SBATCH directives, up to the first command, `set ...`) is all
+  // comment lines, none of them a directive from the name. (Later, in single quotes, the name
+  // keeps its newlines: that is a value, not code, and past the directives.)
+  for (const char* script : {"render-1.sbatch", "assemble.sbatch", "submit-1.sh"}) {
+    const std::string text = read_file(s.dir / script);
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line) && line.rfind("set ", 0) != 0;) {
+      EXPECT_EQ(line.rfind("#", 0), 0u) << script << ":\n" << text;
+      EXPECT_NE(line.rfind("#SBATCH --wrap", 0), 0u) << script << ":\n" << text;
+    }
+  }
+  EXPECT_NE(
+      read_file(s.dir / "render-1.sbatch")
+          .find("# liondance farm: render tasks of s\\ntouch pwned\\n#SBATCH --wrap=x\\r\\\\n "
+                "(submission 1"),
+      std::string::npos)
+      << read_file(s.dir / "render-1.sbatch");
+  const fs::path args = root / "args.txt";
+  for (const char* script : {"render-1.sbatch", "assemble.sbatch"}) {
+    const Captured r =
+        run_capture({"bash", "-c",
+                     "cd " + shell_quote(root.path().string()) +
+                         " && LIONDANCE_TASK_ID=0 FAKE_ARGS=" + shell_quote(args.string()) +
+                         " bash " + shell_quote((s.dir / script).string())});
+    EXPECT_EQ(r.status, 0) << script << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(root / "pwned"));
+  EXPECT_FALSE(fs::exists(fs::path(s.workdir) / "pwned"));
+}
+
+TEST(FarmQuoting, CommentTextStaysOnOneLine) {
+  EXPECT_EQ(comment_text("plain name-1.json"), "plain name-1.json");
+  EXPECT_EQ(comment_text("a\nb"), "a\\nb");
+  EXPECT_EQ(comment_text("a\r\tb\\"), "a\\r\\tb\\\\");
+  EXPECT_EQ(comment_text(std::string("\x1b[2J\x7f", 5)), "\\x1b[2J\\x7f");
+  EXPECT_EQ(comment_text(std::string("nul\0x", 5)), "nul\\x00x");
+  EXPECT_EQ(comment_text("\xe7\x8d\x85 lion"), "\xe7\x8d\x85 lion") << "UTF-8 kept";
+  // What bash makes of it after a '#': nothing at all.
+  TempDir dir;
+  const std::string pwned = (dir / "pwned").string();
+  const Captured r = run_capture({"bash", "-c", "# " + comment_text("x\ntouch " + pwned + "\n")});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_FALSE(fs::exists(pwned));
+}
+
+// The assemble job's dependency on the array is placed in our own --dependency word, even when
+// a path holds the placeholder's text.
+TEST(FarmScripts, TheSubmitScriptPutsTheArrayIdOnlyIntoTheDependency) {
+  TempDir root;
+  FarmState s = evil_state(root.path());
+  s.dir = fs::path(s.workdir) / "farm" / "afterok:ARRAY_JOB";
+  fs::create_directories(s.dir);
+  Submission sub;
+  sub.number = 1;
+  sub.chunks = {"1-4"};
+  write_scripts(s, sub, {"12"});
+  const std::string text = read_file(s.dir / "submit-1.sh");
+  EXPECT_NE(text.find(" --dependency=afterok:\"$array\"',afterany:12' "), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("/farm/afterok:ARRAY_JOB/assemble.sbatch"), std::string::npos) << text;
+  EXPECT_EQ(run_capture({"bash", "-n", (s.dir / "submit-1.sh").string()}).status, 0);
 }
 
 TEST(FarmScripts, SbatchArgumentsCarryEveryOption) {

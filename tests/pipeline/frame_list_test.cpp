@@ -59,6 +59,18 @@ TEST(FrameList, BadListsNameTheItem) {
   expect_error("99999999999", "\"99999999999\"");
 }
 
+// Numbers past int's range (and far past it) say the limit instead of "not a frame number".
+TEST(FrameList, NumbersBeyondTheLimitSayTheLimit) {
+  expect_error("99999999999", "frame numbers must be at most 999999999");
+  expect_error("3000000000", "frame numbers must be at most 999999999");
+  expect_error("1-2147483648", "frame numbers must be at most 999999999");
+  expect_error("99999999999999999999999999", "frame numbers must be at most 999999999");
+  expect_error("1-5x99999999999", "the step must be at most 999999999");
+  expect_error("+5", "expected a frame number");
+  EXPECT_EQ(parse_frame_list("999999999"), V({999999999}));
+  EXPECT_EQ(parse_frame_list("999999998-999999999"), V({999999998, 999999999}));
+}
+
 TEST(FrameList, FormatFoldsRunsAndRoundTrips) {
   EXPECT_EQ(format_frame_list({1, 2, 3, 4}), "1-4");
   EXPECT_EQ(format_frame_list({1, 3, 5, 9}), "1-5x2,9");
