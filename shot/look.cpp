@@ -240,9 +240,12 @@ class LookReader : public FieldReader {
       field(v, p, "start_frame", [&](const JsonValue& x, const std::string& at) {
         o.start_frame = integer_in(x, at, 0, 9999999);
       });
-      for (auto [key, out] : {std::pair{"colour_config", &o.colour_config},
-                              std::pair{"display", &o.display}, std::pair{"view", &o.view}})
-        field(v, p, key, [&](const JsonValue& x, const std::string& at) { *out = string(x, at); });
+      for (const auto& named : {std::pair{"colour_config", &o.colour_config},
+                                std::pair{"display", &o.display}, std::pair{"view", &o.view}}) {
+        std::string* out = named.second;
+        field(v, p, named.first,
+              [&](const JsonValue& x, const std::string& at) { *out = string(x, at); });
+      }
     }
     const std::string at = v.kind == Kind::kString ? p : p + "/pattern";
     const std::string problem = output_pattern_problem(o.pattern);

@@ -136,7 +136,9 @@ class Reader : public detail::FieldReader {
       if (!root.find("lion")) attempt([&] { member(root, "", "lion"); });
     }
     if (!lion) return input;
-    for (auto [key, q] : {std::pair{"start", &input.start}, std::pair{"goal", &input.goal}}) {
+    for (const auto& named : {std::pair{"start", &input.start}, std::pair{"goal", &input.goal}}) {
+      const char* key = named.first;
+      planner::Configuration* q = named.second;
       if (layout && !lion->find(key)) continue;
       const std::string at = std::string("/lion/") + key;
       attempt([&] {
@@ -224,10 +226,13 @@ class Reader : public detail::FieldReader {
       planner::Pile pile;
       if (attempt([&] { expect(p, Kind::kObject, at); })) {
         only(p, at, {"x", "y", "height", "radius"});
-        for (auto [key, value] : {std::pair{"x", &pile.x}, std::pair{"y", &pile.y}})
+        for (const auto& named : {std::pair{"x", &pile.x}, std::pair{"y", &pile.y}}) {
+          const char* key = named.first;
+          double* value = named.second;
           attempt([&] {
             *value = number_in(member(p, at, key), at + "/" + key, -kMaxMetres, kMaxMetres);
           });
+        }
         attempt([&] {
           const JsonValue& h = member(p, at, "height");
           pile.height = non_negative_number(h, at + "/height");
