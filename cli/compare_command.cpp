@@ -139,9 +139,16 @@ int run_compare(CompareArgs& args) {
       std::cerr << "liondance compare: thresholds must be non-negative numbers\n";
       return kExitBadInput;
     }
-  if (!(o.flip_options.pixels_per_degree > 0.0) ||
-      !(o.statistical_options.alpha > 0.0 && o.statistical_options.alpha < 1.0)) {
-    std::cerr << "liondance compare: --flip-ppd must be positive and --alpha in (0, 1)\n";
+  const double ppd = o.flip_options.pixels_per_degree;
+  if (!(ppd >= compare::kMinPixelsPerDegree && ppd <= compare::kMaxPixelsPerDegree)) {
+    std::cerr << "liondance compare: --flip-ppd must be a number in ["
+              << format_number(compare::kMinPixelsPerDegree) << ", "
+              << format_number(compare::kMaxPixelsPerDegree) << "] (pixels per degree), got "
+              << format_number(ppd) << "\n";
+    return kExitBadInput;
+  }
+  if (!(o.statistical_options.alpha > 0.0 && o.statistical_options.alpha < 1.0)) {
+    std::cerr << "liondance compare: --alpha must be in (0, 1)\n";
     return kExitBadInput;
   }
   // Linear images are shown (FLIP, thumbnails) through the OCIO display/view the previews use,
@@ -199,6 +206,7 @@ int run_compare(CompareArgs& args) {
   }
   const compare::SequenceReport s =
       compare::compare_sequences(args.test, args.reference, o, args.html);
+  if (!s.error.empty()) std::cerr << "liondance compare: " << s.error << "\n";
   if (args.json) {
     nlohmann::json frames = nlohmann::json::array();
     for (const compare::FrameReport& f : s.frames) {
@@ -207,12 +215,12 @@ int run_compare(CompareArgs& args) {
       j["missing"] = f.missing;
       frames.push_back(std::move(j));
     }
-    std::cout << nlohmann::json{{"result", compare::verdict_name(s.verdict)},
-                                {"exit_code", int(s.verdict)},
-                                {"html", s.html.string()},
-                                {"frames", frames}}
-                     .dump(2)
-              << "\n";
+    nlohmann::json j = {{"result", compare::verdict_name(s.verdict)},
+                        {"exit_code", int(s.verdict)},
+                        {"html", s.html.string()},
+                        {"frames", frames}};
+    if (!s.error.empty()) j["error"] = s.error;
+    std::cout << j.dump(2) << "\n";
   } else {
     for (const compare::FrameReport& f : s.frames) {
       std::cout << compare::verdict_name(f.pair.verdict) << "  " << f.name;

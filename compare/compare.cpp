@@ -191,6 +191,11 @@ SequenceReport compare_sequences(const fs::path& test_dir, const fs::path& refer
   const std::set<std::string> tests = exr_names(test_dir), refs = exr_names(reference_dir);
   std::set<std::string> names = tests;
   names.insert(refs.begin(), refs.end());
+  if (names.empty()) {
+    report.verdict = Verdict::kFailure;
+    report.error = "no frames to compare in " + test_dir.string() + " and " +
+                   reference_dir.string() + " (no .exr files in either)";
+  }
 
   // The report's images live in a folder beside it, linked relative to the page
   fs::path page_dir = report.html.parent_path();

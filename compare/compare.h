@@ -75,12 +75,16 @@ struct FrameReport {
 struct SequenceReport {
   Verdict verdict = Verdict::kPass;  // the worst frame's
   std::vector<FrameReport> frames;   // sorted by name
+  // Why the sequence as a whole fails (no frame in either folder: nothing was compared, which
+  // is no pass); empty otherwise.
+  std::string error;
   std::filesystem::path html;
 };
 
 // Compares the EXR files of `test_dir` against same-named files in `reference_dir` and writes
 // the HTML report (default test_dir/compare.html) with its images in a folder beside it
-// (<report stem>_images/). Throws ReadError when a folder cannot be listed.
+// (<report stem>_images/). Two folders without a frame are a FAILURE with `error` set. Throws
+// ReadError when a folder cannot be listed.
 SequenceReport compare_sequences(const std::filesystem::path& test_dir,
                                  const std::filesystem::path& reference_dir,
                                  const CompareOptions& options,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -255,8 +256,13 @@ FlipResult flip(const std::vector<float>& test, const std::vector<float>& refere
   if (n == 0 || test.size() != n * 3 || reference.size() != n * 3)
     throw std::invalid_argument("flip: the images must both be " + std::to_string(width) + "x" +
                                 std::to_string(height) + " RGB");
-  if (!(options.pixels_per_degree > 0.0))
-    throw std::invalid_argument("flip: pixels per degree must be positive");
+  if (!(options.pixels_per_degree >= kMinPixelsPerDegree &&
+        options.pixels_per_degree <= kMaxPixelsPerDegree)) {
+    std::ostringstream message;
+    message << "flip: pixels per degree must be in [" << kMinPixelsPerDegree << ", "
+            << kMaxPixelsPerDegree << "], got " << options.pixels_per_degree;
+    throw std::invalid_argument(message.str());
+  }
   const double ppd = options.pixels_per_degree;
 
   // Colour pipeline: YCxCz, CSF filtering, Hunt-adjusted L*a*b*, HyAB

@@ -15,6 +15,12 @@ double pixels_per_degree(double distance_m, double width_m, int width_px);
 // The paper's default observer: 0.7 m from a 0.7 m wide 3840-pixel monitor (about 67 ppd).
 double default_pixels_per_degree();
 
+// The observers FLIP takes: its filters are 0.27 x ppd pixels wide, so a few hundred ppd
+// already means kernels of hundreds of taps a pixel, and beyond 1000 the time and memory have
+// no use; below 0.1 a pixel spans more than the widest filter.
+inline constexpr double kMinPixelsPerDegree = 0.1;
+inline constexpr double kMaxPixelsPerDegree = 1000.0;
+
 struct FlipOptions {
   double pixels_per_degree = default_pixels_per_degree();
 };
@@ -34,7 +40,8 @@ struct FlipResult {
 };
 
 // `test` and `reference`: sRGB-encoded RGB in [0,1], 3 floats per pixel, rows from the top.
-// Throws std::invalid_argument when the sizes do not match the buffers.
+// Throws std::invalid_argument when the sizes do not match the buffers, or the pixels per degree
+// are outside [kMinPixelsPerDegree, kMaxPixelsPerDegree].
 FlipResult flip(const std::vector<float>& test, const std::vector<float>& reference, int width,
                 int height, const FlipOptions& options = {});
 

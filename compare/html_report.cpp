@@ -111,6 +111,7 @@ std::string html_report(const SequenceReport& report, const std::filesystem::pat
        escape_markup(reference_dir.string()) + "</code>: " + std::to_string(report.frames.size()) +
        " frames, " + std::to_string(counts[0]) + " PASS, " + std::to_string(counts[1]) +
        " WARNING, " + std::to_string(counts[2]) + " FAILURE.</p>\n";
+  if (!report.error.empty()) h += "<p>" + escape_markup(report.error) + ".</p>\n";
 
   // The settings, so the page says what it judged by
   std::string settings;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -281,6 +282,24 @@ TEST(Flip, SmallBlurIsSmallAndErrorGrowsWithNoise) {
     previous = f.stats.mean;
   }
   EXPECT_GT(previous, 5 * blur);  // heavy noise is far worse than a slight blur
+}
+
+// Huge observers made kernels of ppd x 0.27 taps (1e9: an int overflow, inf: undefined): the
+// range stops at 1000, where the kernels are still a few hundred taps.
+TEST(Flip, PixelsPerDegreeStayInRange) {
+  const Image a = picture(24, 16);
+  std::vector<float> rgb(a.pixels.begin(), a.pixels.end());
+  for (double ppd : {kMinPixelsPerDegree, 1.0, kMaxPixelsPerDegree})
+    EXPECT_EQ(flip(rgb, rgb, 24, 16, {ppd}).stats.max, 0.0) << ppd;
+  for (double ppd : {0.0, 0.05, 1000.5, 1e9, std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::quiet_NaN(), -1.0}) {
+    try {
+      flip(rgb, rgb, 24, 16, {ppd});
+      ADD_FAILURE() << "accepted " << ppd;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_TRUE(contains(e.what(), "[0.1, 1000]")) << e.what();
+    }
+  }
 }
 
 TEST(Flip, HeatmapRunsDarkToBright) {
@@ -565,6 +584,42 @@ TEST(Cli, ExitCodesFollowIdiff) {
   EXPECT_TRUE(contains(r.err, "nothere.exr")) << describe(r);
   r = compare({"ref.exr", "ref.exr", "--fail", "-1"});
   EXPECT_EQ(r.code, 2) << describe(r);
+}
+
+TEST(Sequence, TwoEmptyFoldersAreAFailure) {
+  TempDir dir;
+  fs::create_directories(dir / "new");
+  fs::create_directories(dir / "ref");
+  liondance::cli_test::write_file(dir / "new" / "notes.txt", "not a frame");
+  const SequenceReport s = compare_sequences(dir / "new", dir / "ref", CompareOptions{});
+  EXPECT_EQ(s.verdict, Verdict::kFailure);
+  EXPECT_TRUE(s.frames.empty());
+  EXPECT_TRUE(contains(s.error, "no frames to compare in " + (dir / "new").string() + " and " +
+                                    (dir / "ref").string()))
+      << s.error;
+  EXPECT_TRUE(contains(read_file(s.html), "no frames to compare"));
+}
+
+TEST(Cli, EmptyFoldersAndObserversOutOfRangeExit2) {
+  TempDir dir;
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  Result r = run(dir.path(), {"compare", "a", "b"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "no frames to compare in a and b")) << describe(r);
+  EXPECT_TRUE(contains(r.out, "FAILURE")) << describe(r);
+  r = run(dir.path(), {"compare", "a", "b", "--json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("result"), "FAILURE");
+
+  oiio_write_exr(dir / "x.exr", picture(8, 8));
+  for (const char* ppd : {"1e9", "inf", "nan", "0", "1001"}) {
+    r = run(dir.path(), {"compare", "x.exr", "x.exr", "--flip", "--flip-ppd", ppd});
+    EXPECT_EQ(r.code, 2) << ppd << "\n" << describe(r);
+    EXPECT_TRUE(contains(r.err, "--flip-ppd must be a number in [0.1, 1000]")) << describe(r);
+  }
+  r = run(dir.path(), {"compare", "x.exr", "x.exr", "--flip", "--flip-ppd", "1000"});
+  EXPECT_EQ(r.code, 0) << describe(r);
 }
 
 TEST(Cli, SequenceExitCodeIsTheWorstFrame) {
