@@ -116,7 +116,7 @@ int run_render_gltf(const RenderGltfArgs& args) {
   if (!std::isfinite(args.environment_rotation))
     return bad_input("--environment-rotation must be a finite angle in degrees");
   if (!(std::isfinite(args.environment_intensity) &&
-        float(args.environment_intensity) <= render::kMaxRadiance))
+        args.environment_intensity <= double(render::kMaxRadiance)))
     return bad_input("--environment-intensity must be a finite number <= 1e18");
   // A film too large for this machine is a resource failure (exit 1): it renders on a larger one
   const std::uint64_t film_bytes = render::Film::bytes(*width, *height);

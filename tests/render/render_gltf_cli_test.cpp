@@ -189,7 +189,21 @@ TEST_F(RenderGltfCli, NonFiniteEnvironmentRotationsAreBadInput) {
   EXPECT_TRUE(fs::exists(dir_ / "out.exr"));
 }
 
+// AddressSanitizer reserves terabytes of shadow memory: it cannot start under RLIMIT_AS.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 TEST_F(RenderGltfCli, AFilmLargerThanMemorySaysHowMuchItWouldNeed) {
+  if (kAddressSanitizer) GTEST_SKIP() << "an address-space limit stops ASan from starting";
   fs::path scene = dir_ / "quad.glb";
   ASSERT_TRUE(testing::write_glb(testing::quad_scene(dir_ / "white.png"), scene));
   // Under a 4 GiB address space, whatever the machine, 77.3 GB cannot fit: a resource failure
