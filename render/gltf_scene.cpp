@@ -492,12 +492,21 @@ void Loader::add_primitive(const tinygltf::Primitive& p, const std::string& name
     mesh.material = material_names_[size_t(p.material)];
   }
   std::vector<float> v = read_accessor(position, 3);
+  // The glTF validator's ACCESSOR_INVALID_FLOAT: a vertex nowhere has no place in a scene.
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      fail(name + ": POSITION (accessor " + std::to_string(position) + ") of vertex " +
+           std::to_string(i / 3) + " is not finite");
   std::vector<Vec3>& points = mesh.positions.emplace_back(v.size() / 3);
   for (size_t i = 0; i < points.size(); ++i)
     points[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
   if (int normal = attribute("NORMAL"); normal >= 0) {
     std::vector<float> n = read_accessor(normal, 3);
     if (n.size() != v.size()) fail(name + ": NORMAL and POSITION counts differ");
+    for (size_t i = 0; i < n.size(); ++i)
+      if (!std::isfinite(n[i]))
+        fail(name + ": NORMAL (accessor " + std::to_string(normal) + ") of vertex " +
+             std::to_string(i / 3) + " is not finite");
     std::vector<Vec3>& normals = mesh.normals.emplace_back(n.size() / 3);
     for (size_t i = 0; i < normals.size(); ++i)
       normals[i] = {n[3 * i], n[3 * i + 1], n[3 * i + 2]};
@@ -505,6 +514,10 @@ void Loader::add_primitive(const tinygltf::Primitive& p, const std::string& name
   if (int uv = attribute("TEXCOORD_0"); uv >= 0) {
     std::vector<float> t = read_accessor(uv, 2);
     if (t.size() / 2 != points.size()) fail(name + ": TEXCOORD_0 and POSITION counts differ");
+    for (size_t i = 0; i < t.size(); ++i)
+      if (!std::isfinite(t[i]))
+        fail(name + ": TEXCOORD_0 (accessor " + std::to_string(uv) + ") of vertex " +
+             std::to_string(i / 2) + " is not finite");
     mesh.uvs.resize(points.size());
     for (size_t i = 0; i < mesh.uvs.size(); ++i)
       mesh.uvs[i] = {t[2 * i], t[2 * i + 1]};
