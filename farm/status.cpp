@@ -216,6 +216,7 @@ FarmStatus farm_status(const FarmState& state, const shot::Shot& shot) {
         ++st.unknown;
       } else if (c.stale && (!task || !in_flight(task->state))) {
         fs_.state = "stale";
+        fs_.problem = c.problem.substr(c.problem.find(": ") + 2);  // "rendered with other ..."
         ++st.stale;
       } else if (!task || task->state == "UNKNOWN" || task->state == "NOT_SUBMITTED") {
         fs_.state = "missing";

@@ -133,6 +133,32 @@ TEST(FarmLocal, ANewlineInTheShotNameRunsNothing) {
   EXPECT_TRUE(fs::exists(root / "out" / (name + ".0002.exr")));
 }
 
+// Frames rendered before the shot changed are stale: status says so, assemble refuses them,
+// resubmit renders them again.
+TEST(FarmLocal, FramesOfAnEarlierShotAreStale) {
+  TempDir root;
+  write_file(root / "s.json", kTinyShot);
+  Result r = run(root.path(), {"farm", "submit", "s.json", "--frames", "1-2", "--engine", "local",
+                               "--cpus-per-task", "2"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  std::string shot = kTinyShot;
+  shot.replace(shot.find("\"spp\": 4"), 8, "\"spp\": 5");
+  write_file(root / "s.json", shot);
+  r = run(root.path(), {"farm", "status", "s.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "frames: 0 done, 0 running, 0 pending, 0 failed, 0 missing, 2 stale"))
+      << r.out;
+  EXPECT_TRUE(contains(r.out, "frame 1 stale: rendered with other render settings")) << r.out;
+  const fs::path dir = fs::directory_iterator(root / "out" / "farm")->path();
+  r = run(root.path(), {"farm", "assemble", dir.string()});
+  EXPECT_EQ(r.code, 1) << describe(r);
+  EXPECT_TRUE(contains(r.err, "stale: rendered with other render settings")) << describe(r);
+  r = run(root.path(), {"farm", "resubmit", "s.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.err, "resubmitting 2 frames (1,2)")) << describe(r);
+  EXPECT_TRUE(contains(r.out, "2 done")) << describe(r);
+}
+
 TEST(FarmLocal, ADryRunWritesTheScriptsAndPrintsTheSbatchCommands) {
   EvilWorkspace ws;
   const Result r =
