@@ -31,7 +31,9 @@
 #include "render/colour.h"
 #include "render/embree_scene.h"
 #include "render/exr_output.h"
+#include "render/film.h"
 #include "render/film_output.h"
+#include "render/memory.h"
 #include "render/preview.h"
 #include "render/progress.h"
 #include "render/renderer.h"
@@ -162,6 +164,18 @@ int run_render(const RenderArgs& args) {
     }
   }
 
+  // A frame too large for this machine is said before minutes of planning, not after.
+  if (const std::uint64_t need = render::Film::bytes(shot.render.width, shot.render.height),
+      limit = render::memory_limit_bytes();
+      need > limit) {
+    std::cerr << fmt::format(
+        "liondance render: a {}x{} film would need {} of memory, more than the {} this process "
+        "may use\n",
+        shot.render.width, shot.render.height, render::format_bytes(need),
+        render::format_bytes(limit));
+    return kExitFailure;
+  }
+
   // Plan (cached beside the frames), animate, bind.
   const std::filesystem::path out_dir = pipeline::output_folder(shot.output.pattern, shot.file);
   std::error_code ec;
@@ -283,7 +297,13 @@ int render_frames(const RenderArgs& args, const pipeline::Production& prod,
     std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
 
     const auto t0 = std::chrono::steady_clock::now();
-    const render::Scene scene = prod.scene(frame);
+    render::Scene scene;
+    try {
+      scene = prod.scene(frame);
+    } catch (const pipeline::ProductionError& e) {
+      std::cerr << fmt::format("liondance render: frame {}: {}\n", frame, e.what());
+      return e.exit_code;
+    }
     const render::RenderSettings settings = prod.settings(frame, threads);
     // A fresh Renderer per frame: a refitted BVH could order equal hits differently from a
     // freshly built one, and a frame alone must equal the same frame in a range.
@@ -315,8 +335,9 @@ int render_frames(const RenderArgs& args, const pipeline::Production& prod,
                         {"liondance:embree", render::default_embree_config()},
                         {pipeline::kFrameDigestAttribute, expected.value()},
                         {pipeline::kFrameDigestPartsAttribute, expected.text()}};
-    render::write_exr(path, settings.width, settings.height, chosen_layers(result.film, shot),
-                      metadata, *compression);
+    const std::uint64_t clamped_halves =
+        render::write_exr(path, settings.width, settings.height, chosen_layers(result.film, shot),
+                          metadata, *compression);
     if (previews) {
       std::filesystem::create_directories(png.parent_path());
       const render::FilmLayer& beauty = result.film.layer("beauty");
@@ -324,6 +345,11 @@ int render_frames(const RenderArgs& args, const pipeline::Production& prod,
                             beauty.pixels.data(), colour, colour.working_space(), view);
       preview_files.push_back(png);
     }
+    if (result.stats.clamped_samples > 0 || clamped_halves > 0)
+      std::cerr << fmt::format(
+          "liondance render: warning: frame {}: {} samples beyond the largest radiance clamped, "
+          "{} values beyond the half-float range written as 65504 (see the log)\n",
+          frame, result.stats.clamped_samples, clamped_halves);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rendered_seconds += seconds;
@@ -336,6 +362,8 @@ int render_frames(const RenderArgs& args, const pipeline::Production& prod,
                                   {"spp", settings.spp},
                                   {"rays_per_second", double(result.stats.rays) / trace},
                                   {"nan_samples", result.stats.nan_samples},
+                                  {"clamped_samples", result.stats.clamped_samples},
+                                  {"clamped_half_values", clamped_halves},
                                   {"peak_memory_mb", peak_memory_mb()},
                                   {"host", host_name()},
                                   {"digest", expected.value()}}
