@@ -86,23 +86,26 @@ ShotStretch measure_costume_stretch(const Performance& performance, const Cast& 
   out.edges = meter.edge_count();
   double sum = 0.0;
   std::vector<SkinnedMesh> meshes;
-  const int frames = performance.frame_count(fps);
-  for (int f = 0; f < frames; ++f) {
-    const double t = std::min(f / fps, performance.duration());
+  const CheckSpan span = performance.check_span();
+  const double rate = performance.check_rate(fps);
+  const int samples = frame_count(span.seconds, rate);
+  for (int i = 0; i < samples; ++i) {
+    const double t = std::min(span.begin + i / rate, performance.duration());
     skin_into(cast.costume, lion_rig(performance.pose_at(t)), SkinMethod::kLinear, "costume",
               meshes);
     const StretchStats s = meter.measure(meshes);
     if (s.max_ratio > out.max_ratio) {
       out.max_ratio = s.max_ratio;
-      out.worst_frame = f;
+      out.worst_frame = int(std::lround(t * fps));
       out.worst_time = t;
     }
     out.min_ratio = std::min(out.min_ratio, s.min_ratio);
     sum += s.mean_ratio;
   }
-  out.frames = frames;
-  out.mean_ratio = frames ? sum / frames : 1.0;
-  if (frames == 0) out.max_ratio = out.min_ratio = 1.0;
+  out.frames = performance.frame_count(fps);
+  out.samples = samples;
+  out.mean_ratio = samples ? sum / samples : 1.0;
+  if (samples == 0) out.max_ratio = out.min_ratio = 1.0;
   return out;
 }
 

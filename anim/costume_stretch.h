@@ -41,15 +41,17 @@ class StretchMeter {
   std::vector<Edges> edges_;
 };
 
-// Stretch over a whole shot, frame by frame at fps: the worst frame's maximum, the mean of the
-// per-frame means, and the smallest ratio seen.
+// Stretch over a whole shot, frame by frame at fps (over the performance's check_span, at its
+// check_rate: the standing that repeats is measured once, and below 60 bpm a beat as at 60): the
+// worst frame's maximum, the mean of the per-frame means, and the smallest ratio seen.
 struct ShotStretch {
   double max_ratio = 1.0;
   double mean_ratio = 1.0;
   double min_ratio = 1.0;
-  int worst_frame = 0;
+  int worst_frame = 0;  // the frame nearest the worst moment
   double worst_time = 0.0;
-  int frames = 0;
+  int frames = 0;   // the shot's
+  int samples = 0;  // moments measured: the frames in the check span, or fewer below 60 bpm
   std::size_t edges = 0;
 };
 ShotStretch measure_costume_stretch(const Performance& performance, const Cast& cast, double fps);

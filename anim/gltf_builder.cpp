@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -171,7 +172,20 @@ int GltfBuilder::add_material(const Material& m) {
   return static_cast<int>(model_.materials.size()) - 1;
 }
 
+void GltfBuilder::require_room(double bytes) const {
+  // The JSON chunk and the headers take a little of the 2^32 - 1 bytes too.
+  constexpr double kMostBuffer = 4294967295.0 - 64.0 * 1024 * 1024;
+  const double needed = double(model_.buffers[0].data.size()) + bytes;
+  if (needed <= kMostBuffer) return;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the glTF binary would need %.1f GB: a .glb holds at most 4.29 GB (2^32 bytes)",
+                needed / 1e9);
+  throw std::length_error(text);
+}
+
 std::string GltfBuilder::glb_bytes() {
+  require_room(0.0);
   std::vector<unsigned char>& buffer = model_.buffers[0].data;
   buffer.resize((buffer.size() + 3) / 4 * 4, 0);
   std::ostringstream out;

@@ -52,8 +52,12 @@ class GltfBuilder {
   int add_matrices(const std::vector<Mat4f>& data);
   int add_material(const Material& m);
 
-  // The whole model as .glb bytes (deterministic: same model, same bytes).
+  // The whole model as .glb bytes (deterministic: same model, same bytes). Throws
+  // std::length_error when the buffer does not fit a .glb (require_room).
   std::string glb_bytes();
+  // Throws std::length_error ("... would need N GB ...") unless `bytes` more fit the buffer of a
+  // .glb, whose lengths are 32-bit: 4 GiB for the whole file. Before a large array is made.
+  void require_room(double bytes) const;
 
  private:
   int add_view(const void* data, std::size_t bytes, int target);

@@ -818,6 +818,9 @@ PerformanceSearch Performance::search() const {
 void Performance::validate_input() const {
   validate(rhythm_);
   if (configurations_.empty()) throw std::invalid_argument("performance: no configurations");
+  if (!std::isfinite(duration()))
+    throw std::invalid_argument("performance: " + std::to_string(steps()) +
+                                " steps would last longer than can be timed");
   for (std::size_t i = 0; i < configurations_.size(); ++i) {
     for (int leg = 0; leg < planner::kLegCount; ++leg)
       if (configurations_[i][leg] >= piles_.size())
@@ -844,6 +847,28 @@ double Performance::duration() const {
 
 int Performance::frame_count(double fps) const {
   return anim::frame_count(duration(), fps);
+}
+
+CheckSpan Performance::check_span() const {
+  // Whole beats left out: of the lead-in before its last kHeldBeatsChecked (and up to one more),
+  // of the hold after its first.
+  auto left_out = [](double beats) {
+    return beats > kHeldBeatsChecked ? std::floor(beats - kHeldBeatsChecked) : 0.0;
+  };
+  const double beat = rhythm_.seconds_per_beat();
+  const double before = left_out(rhythm_.lead_in_beats) * beat;
+  const double after = left_out(rhythm_.hold_beats) * beat;
+  return {before, duration() - (before + after)};
+}
+
+double Performance::check_rate(double rate) const {
+  const double beat = rhythm_.seconds_per_beat(), checked = 60.0 / kCheckedBpm;
+  return beat > checked ? rate * (checked / beat) : rate;
+}
+
+DancerPoses Performance::search_pose(double t, bool with_tail) {
+  ++search_poses_;
+  return evaluate(t, with_tail);
 }
 
 // Plants: where each foot stands, from when to when ----------------------------------------
@@ -970,8 +995,9 @@ std::vector<double> Performance::choose_foot_yaws() {
 }
 
 // Second look at the foot yaws, with the keys built: a plant whose leg still leaves its joint
-// ranges while it stands (sampled at kCheckRate from kRefineMargin before landing to as long
-// after lifting) tries every candidate turn again, scored with the real pose_at over that
+// ranges while it stands (sampled at kCheckRate, check_rate, inside check_span, from
+// kRefineMargin before landing to as long after lifting; at a slower check rate the margin
+// grows with it) tries every candidate turn again, scored with the real pose_at over that
 // interval: 1 per DOF-sample of that dancer out of range + the leg's squared excess beyond 80%
 // of its half ranges + kYawPreference delta^2; the swings are rebuilt after each change.
 namespace {
@@ -979,15 +1005,17 @@ constexpr double kRefineMargin = 0.3;
 }  // namespace
 
 void Performance::refine_foot_yaws(const std::vector<double>& rule_yaw) {
+  const CheckSpan span = check_span();
+  const double rate = check_rate(kCheckRate), margin = kRefineMargin * (kCheckRate / rate);
   for (std::size_t p = 0; p < plants_.size(); ++p) {
     const int leg = plants_[p].leg, d = dancer_of_leg(leg), side = leg % 2;
     const int hip = side == 0 ? kLHip : kRHip;
-    const double t0 = std::max(plants_[p].t_land - kRefineMargin, 0.0);
-    const double t1 = std::min(plants_[p].t_lift + kRefineMargin, duration());
+    const double t0 = std::max(plants_[p].t_land - margin, span.begin);
+    const double t1 = std::min(plants_[p].t_lift + margin, span.begin + span.seconds);
     auto cost = [&](bool count_only) {
       double c = 0.0;
-      for (double t = t0; t <= t1; t += 1.0 / kCheckRate) {
-        const DancerPoses pose = evaluate(t, d == kTailDancer);
+      for (double t = t0; t <= t1; t += 1.0 / rate) {
+        const DancerPoses pose = search_pose(t, d == kTailDancer);
         c += double(check_limits(pose.pose[d]).size());
         if (count_only) continue;
         for (int j = hip; j <= hip + 2; ++j) {
@@ -1202,7 +1230,7 @@ void Performance::build_keys() {
     double cost = 0.0, widest_gap = 0.0;
     const bool both = d == kTailDancer || both_sides;
     for (double t : moments(i)) {
-      const DancerPoses p = evaluate(t, both);
+      const DancerPoses p = search_pose(t, both);
       widest_gap = std::max(widest_gap, p.grip_gap);
       cost += 1e6 * (p.unreached_by[d] + double(check_limits(p.pose[d]).size()));
       for (int side = 0; side < 2; ++side)
@@ -1301,18 +1329,19 @@ void Performance::build_keys() {
 
   // The check: the scored moments can miss a joint leaving its range between them (a swinging
   // leg folding where the pelvis constraint's bounds meet, near a lift-off). The samples at
-  // kCheckRate with a DOF out of range or a limb out of reach join the moments of their
-  // step's two keys (at most one per kKeyCheckSpacing of a step), and those keys are searched
-  // once more, as in the second pass.
+  // kCheckRate (check_rate) with a DOF out of range or a limb out of reach join the moments of
+  // their step's two keys (at most one per kKeyCheckSpacing of a step), and those keys are
+  // searched once more, as in the second pass.
   std::vector<char> again(n, 0);
   bool faulty = false;
+  const double rate = check_rate(kCheckRate);
   for (std::size_t step = 0; step + 1 < n; ++step) {
     double last = -kInf;
     for (int k = 0;; ++k) {
-      const double t = step_begin(step) + k / kCheckRate;
+      const double t = step_begin(step) + k / rate;
       if (t >= step_begin(step + 1)) break;
       if (t - last < kKeyCheckSpacing * T) continue;
-      const DancerPoses p = evaluate(t, true);
+      const DancerPoses p = search_pose(t, true);
       if (p.unreached_by[0] + p.unreached_by[1] == 0 && check_limits(p.pose[0]).empty() &&
           check_limits(p.pose[1]).empty())
         continue;

@@ -4,6 +4,7 @@
 // docs/anim.md has the posture rules, the action graph and the swing curves.
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -130,9 +131,25 @@ struct PerformanceSearch {
   std::vector<double> plant_yaws;               // per plant
 };
 
+// The part of a performance its checks sample (the rehearsal, the quality report, the searches'
+// own checks): [begin, begin + seconds]. The stance held before the first step and after the
+// last changes only with the lion head's nod, which repeats every beat, so of a lead-in longer
+// than Performance::kHeldBeatsChecked (+1) only its last whole beats are sampled, and of such a
+// hold its first: a check's work follows the steps, not the shot's length. Leaving out whole
+// beats keeps the nod's phase: the samples are those of the same shot with a shorter lead-in
+// and hold.
+struct CheckSpan {
+  double begin = 0.0;
+  double seconds = 0.0;
+};
+
 class Performance {
  public:
   static constexpr double kClearance = 0.10;  // sole above every plate under the swing corridor
+  static constexpr double kHeldBeatsChecked = 4.0;  // CheckSpan
+  // Below this tempo (a beat longer than a second) the checks sample per beat what they sample
+  // per second at it: check_rate.
+  static constexpr double kCheckedBpm = 60.0;
 
   // `configurations` as the planner returns them (start first); consecutive ones differ in
   // exactly one leg. Throws std::invalid_argument for an empty list, a pile index out of
@@ -155,6 +172,16 @@ class Performance {
 
   double duration() const;
   int frame_count(double fps) const;  // frames 0 .. at t = f / fps covering the shot
+
+  CheckSpan check_span() const;
+  // Samples per second for a check asking for `rate`: `rate`, and at a tempo below kCheckedBpm
+  // `rate` per beat of that tempo's, so fewer per second. Each step moves the same way at any
+  // tempo, only slower, and a check (a joint past its range, a sole in a pile) needs its
+  // samples per move, not per second.
+  double check_rate(double rate) const;
+  // Poses the searches evaluated while building this performance (their work; 0 when rebuilt
+  // from a search).
+  std::size_t search_poses() const { return search_poses_; }
   std::size_t steps() const { return configurations_.size() - 1; }
   double step_begin(std::size_t step) const;  // the key posture times are step_begin(0..steps)
 
@@ -179,6 +206,7 @@ class Performance {
   Located locate(double t) const;
   // pose_at, optionally without the tail dancer (the head dancer's key search needs only it).
   DancerPoses evaluate(double t, bool with_tail) const;
+  DancerPoses search_pose(double t, bool with_tail);  // evaluate, counted in search_poses_
   KeyPosture blended(int dancer, Located at) const;
   void build_plants();
   std::vector<double> choose_foot_yaws();  // returns the rule's yaws
@@ -202,6 +230,7 @@ class Performance {
   std::vector<Swing> swings_;  // one per step
   std::vector<Action> actions_;
   std::vector<std::array<KeyPosture, 2>> keys_;
+  std::size_t search_poses_ = 0;
 };
 
 // The middle of the sole's front (toe) edge in the foot frame: where a planted foot is locked

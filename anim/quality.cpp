@@ -119,19 +119,22 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
     throw std::invalid_argument("measure_quality: fps must be > 0 and oversample >= 1");
   QualityReport r;
   r.fps = options.fps;
+  r.oversample = options.oversample;
   r.seconds = perf.duration();
   r.min_swing_clearance_m = kInf;
   r.min_body_distance_m = kInf;
-  const double rate = options.fps * options.oversample;
-  const double dt = 1.0 / rate;
-  r.samples = frame_count(r.seconds, rate);
+  const CheckSpan span = perf.check_span();
+  r.sampled_seconds = span.seconds;
+  r.rate = perf.check_rate(options.fps * options.oversample);
+  const double dt = 1.0 / r.rate;
+  r.samples = frame_count(span.seconds, r.rate);
   const auto& piles = perf.piles();
   JerkTracker jerk;
   double worst_excess = 0.0;
   int grip_off = 0;  // samples with the hands off the waist
 
   for (int i = 0; i < r.samples; ++i) {
-    const double t = std::min(i * dt, r.seconds);
+    const double t = span.begin + std::min(i * dt, span.seconds);
     const DancerPoses p = perf.pose_at(t);
     r.ik_failures += p.unreached;
     r.max_grip_gap_mm = std::max(r.max_grip_gap_mm, 1e3 * p.grip_gap);
@@ -232,8 +235,13 @@ std::string describe(const QualityReport& r) {
     out += line;
     out += '\n';
   };
-  add("samples: %d over %.3f s (%.1f fps x %d)", r.samples, r.seconds, r.fps,
-      r.fps > 0.0 ? int(std::lround(r.samples / std::max(r.seconds, 1e-9) / r.fps)) : 0);
+  add("samples: %d over %.3f s (%.1f fps x %d)", r.samples, r.seconds, r.fps, r.oversample);
+  if (r.rate < r.fps * r.oversample)
+    add("  at %.4g per second: below 60 bpm a beat is sampled as at 60 bpm", r.rate);
+  if (r.sampled_seconds < r.seconds)
+    add("  sampled %.3f s of them: the standing before the first step and after the last repeats "
+        "every beat",
+        r.sampled_seconds);
   add("planted-foot slide: %.4f mm (largest heel raise %.1f deg)", r.planted_slide_mm,
       r.max_heel_raise_deg);
   add("planted sole off plate centre: %.4f mm; corners off the plate: %d", r.plate_offset_mm,

@@ -11,13 +11,18 @@ namespace liondance::anim {
 
 struct QualityOptions {
   double fps = 24.0;
-  int oversample = 4;  // samples per frame (the measures run at fps * oversample)
+  // Samples per frame: the measures run at fps * oversample, over the performance's
+  // check_span and slowed with the tempo by its check_rate.
+  int oversample = 4;
 };
 
 struct QualityReport {
   double fps = 0.0;
   int samples = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;          // the whole shot
+  double sampled_seconds = 0.0;  // of it, the check_span (the rest repeats the standing)
+  int oversample = 0;
+  double rate = 0.0;  // samples per second (check_rate of fps * oversample)
 
   // Feet
   // Largest move of a planted foot from its lock: the toe edge's middle, and the sole's centre

@@ -23,6 +23,7 @@ constexpr double kPenetrationFault = 0.001;
 struct Performed {
   std::vector<StepFaults> faults;
   std::vector<StepFaults> off_waist;
+  int samples = 0;
 };
 
 void count(std::vector<StepFaults>& per_step, std::size_t step) {
@@ -30,13 +31,17 @@ void count(std::vector<StepFaults>& per_step, std::size_t step) {
   ++per_step.back().samples;
 }
 
-Performed perform(const Performance& performance, double rate) {
+// Samples every 1 / rate over the performance's check_span, at its check_rate.
+Performed perform(const Performance& performance, double asked_rate) {
   Performed out;
-  const int samples = int(performance.duration() * rate);
+  const CheckSpan span = performance.check_span();
+  const double rate = performance.check_rate(asked_rate);
+  const int samples = int(span.seconds * rate);
+  out.samples = samples + 1;
   std::size_t step = 0;
   JerkTracker jerk;
   for (int i = 0; i <= samples; ++i) {
-    const double t = i / rate;
+    const double t = span.begin + i / rate;
     const DancerPoses p = performance.pose_at(t);
     const bool pop = jerk.add(p, 1.0 / rate) > QualityReport::kPopJerk;
     while (step + 1 < performance.steps() && performance.step_begin(step + 1) <= t)
@@ -85,6 +90,7 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
   Performed now = perform(performance, options.rate);
   r.faulty_samples = r.first_faulty_samples = total(now.faults);
   r.off_waist_samples = r.first_off_waist_samples = total(now.off_waist);
+  r.samples = now.samples;
   Performed kept = now;
 
   planner::Plan latest = r.plan;
@@ -92,6 +98,7 @@ Rehearsal rehearse(planner::Planner& planner, const planner::Configuration& star
   auto keep_latest = [&](const Performance& replanned) {
     r.faulty_samples = total(now.faults);
     r.off_waist_samples = total(now.off_waist);
+    r.samples = now.samples;
     kept = now;
     r.plan = latest;
     r.search = replanned.search();

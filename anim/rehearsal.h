@@ -20,7 +20,9 @@ struct RehearsalOptions {
   int max_rounds = 12;  // replans at most
   // Replans at most, once a plan performs cleanly, for the tail dancer's hands on the waist.
   int grip_rounds = 4;
-  double rate = 96.0;  // samples per second (the quality report's 24 fps x 4)
+  // Samples per second (the quality report's 24 fps x 4), over the performance's check_span and
+  // slowed with the tempo by its check_rate.
+  double rate = 96.0;
 };
 
 struct Rehearsal {
@@ -34,6 +36,9 @@ struct Rehearsal {
   // The steps the planner was asked to go round, and those it could not (no plan without).
   std::vector<planner::Step> avoided;
   std::vector<planner::Step> unavoidable;
+  // The moments `plan`'s performance was sampled at (at `rate`, Performance::check_rate, over
+  // its check_span), among which the counts below are.
+  int samples = 0;
   int faulty_samples = 0;        // of `plan`, at `rate`
   int first_faulty_samples = 0;  // of the planner's own plan
   // Samples with the tail dancer's hands off the head dancer's waist (QualityReport::kGripOffMm).

@@ -3,6 +3,7 @@
 #include "anim/rhythm.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -41,12 +42,27 @@ void validate(const Rhythm& r) {
     what << "rhythm: " << f.name << " must be in " << f.range() << ", got " << v;
     throw std::invalid_argument(what.str());
   }
+  // A tempo above 0 can still be too slow for a double to time (60 / 1e-310 is infinite).
+  if (!std::isfinite(r.shot_seconds(0) + r.step_seconds())) {
+    std::ostringstream what;
+    what << "rhythm: at bpm " << r.bpm << " the shot would last longer than can be timed";
+    throw std::invalid_argument(what.str());
+  }
 }
 
 int frame_count(double seconds, double fps) {
   if (!(fps > 0.0) || !(seconds >= 0.0)) throw std::invalid_argument("frame_count: bad input");
   // A tiny tolerance so that 2.0 s at 24 fps gives 49 frames despite rounding.
-  return int(std::floor(seconds * fps + 1e-9)) + 1;
+  const double last = std::floor(seconds * fps + 1e-9);
+  if (!(last < double(std::numeric_limits<int>::max()))) {
+    std::ostringstream what;
+    what << "a shot of " << seconds << " s at " << fps << " fps would have more frames than the "
+         << std::numeric_limits<int>::max()
+         << " a frame number can count: shorten lion.rhythm's lead_in_beats or hold_beats, raise "
+            "its bpm, or lower fps";
+    throw std::invalid_argument(what.str());
+  }
+  return int(last) + 1;
 }
 
 }  // namespace liondance::anim

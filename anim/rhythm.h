@@ -46,10 +46,12 @@ struct RhythmField {
 };
 std::span<const RhythmField> rhythm_fields();
 
-// Throws std::invalid_argument naming the first field outside its range (rhythm_fields).
+// Throws std::invalid_argument naming the first field outside its range (rhythm_fields), or for
+// a tempo so slow that the lead-in, a step and the hold do not add up to a finite time.
 void validate(const Rhythm& rhythm);
 
 // Frames that cover [0, seconds] at `fps`: frame f shows t = f / fps, the last one t <= seconds.
+// Throws std::invalid_argument, saying what to shorten, when they would not fit an int.
 int frame_count(double seconds, double fps);
 
 }  // namespace liondance::anim

@@ -357,6 +357,13 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
   // The animation: every joint's local rotation, the pelvis' and anchors' translations.
   const int frames = performance.frame_count(options.fps);
   const double dt = 1.0 / options.fps;
+  {
+    // Refused before sampling when it cannot fit: the times, and per channel its values (with
+    // in and out tangents for CUBICSPLINE).
+    const double values = 2.0 * (kJointCount * 4 + 3) + kAnchorCount * (3 + 4);
+    const double copies = options.interpolation == Interpolation::kLinear ? 1.0 : 3.0;
+    b.require_room(4.0 * double(frames) * (1.0 + copies * values));
+  }
   std::vector<float> times;
   std::array<std::array<std::vector<std::array<float, 4>>, kJointCount>, 2> rot;
   std::array<std::vector<std::array<float, 3>>, 2> root_t;

@@ -61,5 +61,26 @@ TEST(CostumeStretch, WithinTheBarOnGeneratedLayouts) {
   }
 }
 
+// A hold of 10^6 beats: its standing repeats every beat, and is measured for its first beats
+// (check_span), the same moments as a hold of Performance::kHeldBeatsChecked; the frames are the
+// whole shot's.
+TEST(CostumeStretch, ALongHoldIsMeasuredForItsFirstBeats) {
+  const testing::PlanCase pc = testing::plan_case(planner::LayoutKind::kGrid, 1);
+  Rhythm held;
+  held.hold_beats = Performance::kHeldBeatsChecked;
+  const Performance brief(pc.layout.piles, pc.plan.configurations, held);
+  Rhythm longer = held;
+  longer.hold_beats = 1e6;
+  const Performance perf(pc.layout.piles, pc.plan.configurations, longer, brief.search());
+  const Cast cast = make_cast(perf);
+  const ShotStretch a = measure_costume_stretch(brief, cast, 12.0);
+  const ShotStretch b = measure_costume_stretch(perf, cast, 12.0);
+  EXPECT_EQ(a.samples, a.frames);
+  EXPECT_EQ(b.frames, perf.frame_count(12.0));
+  EXPECT_NEAR(b.samples, a.samples, 1);
+  EXPECT_EQ(b.max_ratio, a.max_ratio);
+  EXPECT_EQ(b.worst_frame, a.worst_frame);
+}
+
 }  // namespace
 }  // namespace liondance::anim

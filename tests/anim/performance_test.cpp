@@ -374,6 +374,67 @@ TEST(Rhythm, ValidateKeepsEveryFieldInItsRange) {
   }
 }
 
+// A long lead-in or hold is a stance held with the nod on the beat, and a slow tempo the same
+// steps done slower: the searches' checks sample them for their moves (check_span, check_rate),
+// so their work does not grow with the shot's length. A hold of 10^6 beats never finished.
+TEST(Performance, TheSearchesWorkFollowsTheMovesNotTheShotsLength) {
+  Piles piles = stance_piles(0.5);
+  piles.push_back({1.6, 0.25, 1.1});
+  const std::vector<Configuration> plan{{{0, 1, 2, 3}}, {{4, 1, 2, 3}}};
+  Rhythm held;
+  held.lead_in_beats = held.hold_beats = Performance::kHeldBeatsChecked;
+  const Performance brief(piles, plan, held);
+  ASSERT_GT(brief.search_poses(), 0u);
+  for (double beats : {1e4, 1e6}) {
+    SCOPED_TRACE(beats);
+    Rhythm longer = held;
+    longer.hold_beats = longer.lead_in_beats = beats;
+    const Performance perf(piles, plan, longer);
+    // Up to a sample more per plant where rounding at t = 6e5 s moves an interval's last one.
+    EXPECT_NEAR(double(perf.search_poses()), double(brief.search_poses()), 8.0);
+    const CheckSpan span = perf.check_span();
+    EXPECT_DOUBLE_EQ(span.begin, (beats - held.lead_in_beats) * held.seconds_per_beat());
+    EXPECT_NEAR(span.seconds, brief.duration(), 1e-6);
+  }
+  // Below 60 bpm a beat takes as many check samples as at 60; above, a second does.
+  held.bpm = Performance::kCheckedBpm;
+  const Performance sixty(piles, plan, held);
+  for (double bpm : {1.0, 0.1, 0.001}) {
+    SCOPED_TRACE(bpm);
+    Rhythm slow = held;
+    slow.bpm = bpm;
+    const Performance perf(piles, plan, slow);
+    EXPECT_DOUBLE_EQ(perf.check_rate(96.0), 96.0 * bpm / 60.0);
+    EXPECT_EQ(perf.search_poses(), sixty.search_poses());
+  }
+  EXPECT_EQ(sixty.check_rate(96.0), 96.0);
+  EXPECT_EQ(brief.check_rate(96.0), 96.0);
+  EXPECT_EQ(brief.check_span().begin, 0.0);
+  EXPECT_EQ(brief.check_span().seconds, brief.duration());
+}
+
+// Frame numbers are ints: a shot too long for them is refused with what to shorten, and a
+// tempo too slow for a double to time is refused by validate.
+TEST(Rhythm, AShotTooLongToCountOrTimeIsRefused) {
+  EXPECT_EQ(frame_count(1e6, 1000.0), 1000000001);
+  try {
+    frame_count(6e7, 1000.0);
+    ADD_FAILURE() << "counted 6e10 frames";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("more frames than the 2147483647 a frame number"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("hold_beats"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(frame_count(std::numeric_limits<double>::infinity(), 24.0), std::invalid_argument);
+  Rhythm glacial;
+  glacial.bpm = 1e-310;
+  EXPECT_THROW(validate(glacial), std::invalid_argument);
+  glacial.bpm = 1e-303;
+  glacial.hold_beats = 1e6;
+  EXPECT_THROW(validate(glacial), std::invalid_argument);
+}
+
 TEST(Performance, RejectsBadInput) {
   const Piles piles = stance_piles(0.5);
   EXPECT_THROW(Performance(piles, {}), std::invalid_argument);

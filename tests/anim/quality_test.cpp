@@ -212,6 +212,40 @@ TEST(Quality, JerkTrackerSeesAPop) {
   EXPECT_NEAR(popped.max(), 3.0 * 0.1 / (dt * dt * dt), 1.0);
 }
 
+// The standing after the last step repeats every beat, and a slow tempo is the same steps done
+// slower: the report samples a long hold for its first beats and a beat below 60 bpm as at 60
+// (check_span, check_rate), with the same measures. A hold of 10^6 beats took 2.9e7 samples.
+TEST(Quality, ALongHoldOrASlowTempoIsMeasuredForItsMoves) {
+  const testing::PlanCase c = testing::plan_case(planner::LayoutKind::kGrid, 1);
+  ASSERT_EQ(c.plan.status, planner::PlanStatus::kFound);
+  Rhythm held;
+  held.bpm = Performance::kCheckedBpm;
+  held.hold_beats = Performance::kHeldBeatsChecked;
+  const Performance searched(c.layout.piles, c.plan.configurations, held);
+  const QualityReport brief = measure_quality(searched);
+  EXPECT_EQ(brief.sampled_seconds, brief.seconds);
+  EXPECT_EQ(brief.samples, frame_count(searched.duration(), 96.0));
+  Rhythm longer = held;
+  longer.hold_beats = 1e6;
+  longer.bpm = 0.1;
+  const Performance perf(c.layout.piles, c.plan.configurations, longer, searched.search());
+  const QualityReport r = measure_quality(perf);
+  EXPECT_EQ(r.seconds, perf.duration());
+  EXPECT_NEAR(r.sampled_seconds, 600.0 * brief.seconds, 1e-3);
+  EXPECT_DOUBLE_EQ(r.rate, 96.0 * 0.1 / 60.0);
+  EXPECT_NEAR(r.samples, brief.samples, 1);
+  EXPECT_NEAR(r.max_grip_gap_mm, brief.max_grip_gap_mm, 1e-6);
+  EXPECT_NEAR(r.min_body_distance_m, brief.min_body_distance_m, 1e-9);
+  EXPECT_NEAR(r.worst_limit_excess_deg, brief.worst_limit_excess_deg, 1e-6);
+  EXPECT_NEAR(r.planted_slide_mm, brief.planted_slide_mm, 1e-6);
+  // Jerk goes with the cube of the tempo.
+  EXPECT_NEAR(r.max_joint_jerk, brief.max_joint_jerk * std::pow(0.1 / 60.0, 3.0),
+              1e-6 * brief.max_joint_jerk);
+  const std::string text = describe(r);
+  EXPECT_NE(text.find("a beat is sampled as at 60 bpm"), std::string::npos) << text;
+  EXPECT_NE(text.find("repeats every beat"), std::string::npos) << text;
+}
+
 TEST(Quality, MeasuresSeeBadMotion) {
   const planner::Piles piles{
       {1.1, 0.25, 1.0}, {1.1, -0.25, 1.0}, {0.0, 0.25, 1.0}, {0.0, -0.25, 1.0}, {3.5, 0.25, 1.0}};

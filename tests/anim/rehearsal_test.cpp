@@ -157,5 +157,32 @@ TEST(Rehearsal, NoGripRoundsKeepTheCleanPlan) {
   EXPECT_EQ(r.rehearsal.plan.configurations, r.own.configurations);
 }
 
+// The standing after the last step repeats every beat, and a slow tempo is the same steps done
+// slower: a hold of 10^6 beats at 0.1 bpm is rehearsed in as many samples as a hold of
+// Performance::kHeldBeatsChecked beats at 60 bpm, to the same plan. Before, its performance was
+// sampled 5.8e10 times.
+TEST(Rehearsal, ALongHoldOrASlowTempoIsRehearsedForItsMoves) {
+  const planner::Layout layout = planner::generate_layout({planner::LayoutKind::kGrid, 0, 1, 0});
+  auto rehearsed_at = [&](const Rhythm& rhythm) {
+    planner::Planner planner(layout.piles, shot::shot_limits(), shot::shot_costs());
+    return rehearse(planner, layout.start, layout.goal, {}, rhythm);
+  };
+  Rhythm held;
+  held.bpm = Performance::kCheckedBpm;
+  held.hold_beats = Performance::kHeldBeatsChecked;
+  const Rehearsal brief = rehearsed_at(held);
+  ASSERT_EQ(brief.plan.status, planner::PlanStatus::kFound);
+  const Performance performed(layout.piles, brief.plan.configurations, held, brief.search);
+  EXPECT_EQ(brief.samples, int(performed.duration() * 96.0) + 1);
+  Rhythm longer = held;
+  longer.hold_beats = 1e6;
+  longer.bpm = 0.1;
+  const Rehearsal r = rehearsed_at(longer);
+  EXPECT_EQ(r.plan.configurations, brief.plan.configurations);
+  EXPECT_NEAR(r.samples, brief.samples, 1);
+  EXPECT_EQ(r.faulty_samples, brief.faulty_samples);
+  EXPECT_EQ(r.off_waist_samples, brief.off_waist_samples);
+}
+
 }  // namespace
 }  // namespace liondance::anim

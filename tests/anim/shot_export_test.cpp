@@ -158,5 +158,23 @@ TEST(ShotExport, FileSkinsAsLiondanceDoesAtEveryKeyframe) {
   }
 }
 
+// A .glb's lengths are 32-bit: an animation that cannot fit is refused, saying what it would
+// need, before it is sampled (a hold of 10^6 beats at 24 fps is 1.4e7 frames).
+TEST(ShotExport, AnAnimationTooLongForAGlbIsRefusedBeforeItIsSampled) {
+  const testing::PlanCase c = testing::plan_case(planner::LayoutKind::kGrid, 1);
+  const Performance searched(c.layout.piles, c.plan.configurations);
+  Rhythm longer;
+  longer.hold_beats = 1e6;
+  const Performance perf(c.layout.piles, c.plan.configurations, longer, searched.search());
+  const Cast cast = make_cast(perf);
+  try {
+    shot_glb_bytes(perf, cast, {24.0, Interpolation::kLinear});
+    ADD_FAILURE() << "wrote " << perf.frame_count(24.0) << " frames";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("would need "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a .glb holds at most 4.29 GB"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace liondance::anim
