@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -135,6 +136,18 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
     d.performance_from_cache = animated.from_cache;
   } catch (const std::invalid_argument& e) {
     throw ProductionError(shot.file + ": " + e.what(), 2);
+  }
+  // As many frames as a frame list may name (pipeline/frame_list.h): 11.5 hours at 24 fps. A
+  // longer shot is a typo in the rhythm, and listing its frames alone would take gigabytes.
+  constexpr double kMaxShotFrames = 1e6;
+  if (const double frames = d.performance->duration() * shot.animation.fps;
+      !(frames < kMaxShotFrames)) {
+    std::ostringstream what;
+    what << shot.file << ": /lion/rhythm: the performance lasts " << d.performance->duration()
+         << " s, " << frames << " frames at " << shot.animation.fps << " fps, more than the "
+         << kMaxShotFrames << " a shot may have: shorten hold_beats or lead_in_beats, raise bpm, "
+         << "or lower fps";
+    throw ProductionError(what.str(), 2);
   }
   d.cast = std::make_unique<anim::Cast>(make_shot_cast(shot, *d.performance));
   const std::string config =

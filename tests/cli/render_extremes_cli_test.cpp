@@ -92,5 +92,21 @@ TEST(RenderExtremes, AFixedCameraLookingStraightDownRendersThePoles) {
   EXPECT_GT(sum, 0.0) << "the frame sees the set";
 }
 
+TEST(RenderExtremes, AHoldOfAMillionBeatsIsRefusedInSecondsNamingTheRhythm) {
+  TempDir dir;
+  // 1e6 beats at 90 bpm are 7.7 days: 16 million frames at 24 fps.
+  write_file(dir / "hold.json", R"({
+  "layout": {"kind": "quincunx", "seed": 2},
+  "lion": {"rhythm": {"hold_beats": 1e6}},
+  "render": {"width": 32, "height": 18, "spp": 1, "bounces": 1},
+  "output": {"pattern": "out/<shot>.####.exr"}
+})");
+  const Result r = run(dir.path(), {"render", "hold.json", "--frames", "1", "--no-preview"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "hold.json: /lion/rhythm:")) << r.err;
+  EXPECT_TRUE(contains(r.err, "hold_beats")) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out/hold.0001.exr"));
+}
+
 }  // namespace
 }  // namespace liondance::cli_test
