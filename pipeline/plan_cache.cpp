@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/fnv.h"
 #include "pipeline/exact_double.h"
+#include "pipeline/frame_digest.h"
 
 namespace liondance::pipeline {
 
@@ -48,17 +49,9 @@ bool read_cache(const std::filesystem::path& file, const std::string& key,
 
 const std::string& executable_digest() {
   static const std::string digest = [] {
-    std::ifstream in("/proc/self/exe", std::ios::binary);
-    Fnv1a h;
-    std::size_t size = 0;
-    char buffer[1 << 16];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-      h.add(buffer, std::size_t(in.gcount()));
-      size += std::size_t(in.gcount());
-    }
+    const std::string d = file_digest("/proc/self/exe");
     // Unreadable: a key no other process shares, so no cache is ever trusted.
-    if (size == 0 || in.bad()) return "unreadable-" + std::to_string(getpid());
-    return h.hex() + "-" + std::to_string(size);
+    return d.empty() ? "unreadable-" + std::to_string(getpid()) : d;
   }();
   return digest;
 }
