@@ -240,14 +240,10 @@ int run_submit(const SubmitArgs& a) {
   if (!shot) return kExitBadInput;
   const std::string pattern = farm::absolute_pattern(shot->output.pattern);
   const fs::path out_dir = pipeline::output_folder(pattern, shot->file);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec)
-    return bad_input("cannot create the output folder " + out_dir.string() + " (" + ec.message() +
-                     ")");
-  if (const std::string problem = unwritable_folder_problem(out_dir); !problem.empty())
-    return bad_input("cannot write into the output folder " + out_dir.string() + " (" + problem +
-                     "): make it writable, or choose another output pattern in the shot");
+  if (const std::string problem =
+          output_folder_problem(out_dir, "choose another output pattern in the shot");
+      !problem.empty())
+    return bad_input(problem);
 
   // Plan once (cached where every task looks), and check the shot can be produced at all.
   std::unique_ptr<pipeline::Production> production;

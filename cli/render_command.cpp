@@ -178,14 +178,9 @@ int run_render(const RenderArgs& args) {
 
   // Plan (cached beside the frames), animate, bind.
   const std::filesystem::path out_dir = pipeline::output_folder(shot.output.pattern, shot.file);
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec)
-    return bad_input("cannot create the output folder " + out_dir.string() + " (" + ec.message() +
-                     ")");
-  if (const std::string problem = unwritable_folder_problem(out_dir); !problem.empty())
-    return bad_input("cannot write into the output folder " + out_dir.string() + " (" + problem +
-                     "): make it writable, or choose another with --output");
+  if (const std::string problem = output_folder_problem(out_dir, "choose another with --output");
+      !problem.empty())
+    return bad_input(problem);
   const std::filesystem::path log_path =
       !args.log.empty() ? std::filesystem::path(args.log)
                         : pipeline::render_log_file(shot.output.pattern, shot.file);

@@ -131,4 +131,14 @@ std::string unwritable_folder_problem(const std::filesystem::path& dir) {
   return "";
 }
 
+std::string output_folder_problem(const std::filesystem::path& dir, const std::string& remedy) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create the output folder " + dir.string() + " (" + ec.message() + ")";
+  if (const std::string problem = unwritable_folder_problem(dir); !problem.empty())
+    return "cannot write into the output folder " + dir.string() + " (" + problem +
+           "): make it writable, or " + remedy;
+  return "";
+}
+
 }  // namespace liondance

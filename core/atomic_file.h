@@ -36,4 +36,9 @@ std::vector<std::filesystem::path> remove_stale_temporaries(const std::filesyste
 // "Permission denied", "Read-only file system"), or "" when they can: tried with a temporary.
 std::string unwritable_folder_problem(const std::filesystem::path& dir);
 
+// Creates the output folder `dir` when missing and checks files can be written there: "" when
+// so, else the sentence a user reads, ending in `remedy` when the folder exists but is not
+// writable (e.g. "choose another with --output").
+std::string output_folder_problem(const std::filesystem::path& dir, const std::string& remedy);
+
 }  // namespace liondance
