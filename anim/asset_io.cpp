@@ -442,41 +442,8 @@ class CharacterReader {
       const unsigned char* p = b.data.data() + start + i * stride;
       for (int k = 0; k < components; ++k) {
         const unsigned char* c = p + std::size_t(k) * size;
-        double x = 0;
-        switch (a.componentType) {
-          case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-            float f32;
-            std::memcpy(&f32, c, 4);
-            x = f32;
-            break;
-          }
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-            x = a.normalized ? *c / 255.0 : *c;
-            break;
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            std::uint16_t u;
-            std::memcpy(&u, c, 2);
-            x = a.normalized ? u / 65535.0 : u;
-            break;
-          }
-          case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-            std::uint32_t u;
-            std::memcpy(&u, c, 4);
-            x = u;
-            break;
-          }
-          case TINYGLTF_COMPONENT_TYPE_BYTE: {
-            std::int8_t s8;
-            std::memcpy(&s8, c, 1);
-            x = a.normalized ? std::max(s8 / 127.0, -1.0) : s8;
-            break;
-          }
-          default: {  // SHORT: the JSON check allowed no other
-            std::int16_t s16;
-            std::memcpy(&s16, c, 2);
-            x = a.normalized ? std::max(s16 / 32767.0, -1.0) : s16;
-          }
-        }
+        // The JSON check allowed only glTF's component types.
+        const double x = *detail::component_value(a.componentType, a.normalized, c);
         if (!std::isfinite(float(x)))
           fail(at, "element " + std::to_string(i) + " of " + use + " is not a finite number (" +
                        number_text(x) + ")");

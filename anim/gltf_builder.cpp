@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -245,51 +246,50 @@ void for_each_component(const tinygltf::Model& model, int index, int components,
     const unsigned char* p = b.data.data() + start + i * stride;
     for (int k = 0; k < components; ++k) {
       const unsigned char* c = p + k * size;
-      double x = 0;
-      switch (a.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-          float f32;
-          std::memcpy(&f32, c, 4);
-          x = f32;
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-          x = a.normalized ? *c / 255.0 : *c;
-          break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-          std::uint16_t u;
-          std::memcpy(&u, c, 2);
-          x = a.normalized ? u / 65535.0 : u;
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-          std::uint32_t u;
-          std::memcpy(&u, c, 4);
-          x = u;
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_BYTE: {
-          std::int8_t s8;
-          std::memcpy(&s8, c, 1);
-          x = a.normalized ? std::max(s8 / 127.0, -1.0) : s8;
-          break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
-          std::int16_t s16;
-          std::memcpy(&s16, c, 2);
-          x = a.normalized ? std::max(s16 / 32767.0, -1.0) : s16;
-          break;
-        }
-        default:
-          throw std::runtime_error("accessor " + std::to_string(index) +
-                                   ": unsupported component type");
-      }
-      f(i, k, x);
+      const std::optional<double> x = component_value(a.componentType, a.normalized, c);
+      if (!x)
+        throw std::runtime_error("accessor " + std::to_string(index) +
+                                 ": unsupported component type");
+      f(i, k, *x);
     }
   }
 }
 
 }  // namespace
+
+std::optional<double> component_value(int component_type, bool normalized, const unsigned char* c) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float f32;
+      std::memcpy(&f32, c, 4);
+      return f32;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? *c / 255.0 : *c;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t u;
+      std::memcpy(&u, c, 2);
+      return normalized ? u / 65535.0 : u;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t u;
+      std::memcpy(&u, c, 4);
+      return u;
+    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      std::int8_t s8;
+      std::memcpy(&s8, c, 1);
+      return normalized ? std::max(s8 / 127.0, -1.0) : s8;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t s16;
+      std::memcpy(&s16, c, 2);
+      return normalized ? std::max(s16 / 32767.0, -1.0) : s16;
+    }
+    default:
+      return std::nullopt;
+  }
+}
 
 std::vector<float> read_floats(const tinygltf::Model& model, int index, int components) {
   if (index < 0 || index >= int(model.accessors.size()))

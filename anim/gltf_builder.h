@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,10 @@ class GltfBuilder {
 
   tinygltf::Model model_;
 };
+
+// One component of an accessor element at `c`, as a number: normalised integers are scaled to
+// [0, 1] or [-1, 1] (glTF 2.0, 3.11.4); nothing for a component type glTF does not have.
+std::optional<double> component_value(int component_type, bool normalized, const unsigned char* c);
 
 // Reads accessor `index` of `model` as floats (normalised integers are scaled to [0, 1]),
 // `components` a element. Throws std::runtime_error on a malformed accessor.
