@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "planner/troupe.h"
+
 namespace liondance::anim {
 
 namespace {
@@ -14,18 +16,18 @@ constexpr const char* kNames[kJointCount] = {
 constexpr int kParents[kJointCount] = {-1, 0, 1, 1, 3, 4, 1, 6, 7, 0, 9, 10, 0, 12, 13};
 constexpr int kDofs[kJointCount] = {6, 3, 3, 3, 2, 2, 3, 2, 2, 3, 1, 3, 3, 1, 3};
 
-// Heights above the floor as fractions of stature (Drillis & Contini; Winter, "Biomechanics
-// and Motor Control of Human Movement", Fig. 4.1), standing upright.
-constexpr double kHipHeight = 0.530;       // greater trochanter ~ hip joint centre
-constexpr double kChestHeight = 0.650;     // thoraco-lumbar junction
-constexpr double kNeckHeight = 0.846;      // between shoulder (0.818) and chin (0.870)
-constexpr double kShoulderHeight = 0.818;  // acromion
-constexpr double kElbowHeight = 0.630;
-constexpr double kWristHeight = 0.485;
-constexpr double kKneeHeight = 0.285;
-constexpr double kAnkleHeight = 0.039;
-constexpr double kShoulderHalfWidth = 0.129;  // biacromial breadth 0.259 / 2
-constexpr double kHipHalfWidth = 0.050;       // hip joint centres ~0.10 H apart
+// Proportions are the performers' (planner/troupe.h): the planner's grip model reads the same.
+using P = planner::Proportions;
+constexpr double kHipHeight = P::kHip;
+constexpr double kChestHeight = P::kChest;
+constexpr double kNeckHeight = P::kNeck;
+constexpr double kShoulderHeight = P::kShoulder;
+constexpr double kElbowHeight = P::kElbow;
+constexpr double kWristHeight = P::kWrist;
+constexpr double kKneeHeight = P::kKnee;
+constexpr double kAnkleHeight = P::kAnkle;
+constexpr double kShoulderHalfWidth = P::kShoulderHalfWidth;
+constexpr double kHipHalfWidth = P::kHipHalfWidth;
 
 JointLimits make(DofRange a, DofRange b, DofRange c) {
   return {{a, b, c}};

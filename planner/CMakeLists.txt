@@ -6,6 +6,7 @@ add_library(liondance_planner
   legality.cpp
   plan_svg.cpp
   search.cpp
+  troupe.cpp
 )
 add_library(liondance::planner ALIAS liondance_planner)
 target_include_directories(liondance_planner PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,4 +4,5 @@ liondance_test(planner_test
     search_test.cpp
     layout_test.cpp
     plan_svg_test.cpp
+    troupe_test.cpp
   LIBS liondance::planner)

@@ -1,0 +1,98 @@
+// The performers' grip model: the planner's table and the animator's posing function agree.
+
+#include "planner/troupe.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace lp = liondance::planner;
+
+namespace {
+
+// Whether the tail dancer holds the belt of a head dancer whose hips stand `head_hip` above its
+// plates, the feet midpoints `separation` apart and the head dancer's plates dz higher.
+bool holds(const lp::Troupe& t, double separation, double dz, double head_hip) {
+  const double ahead = separation - t.grip_back * t.head.scale();
+  const double up = dz + head_hip + t.grip_up * t.head.scale();
+  const lp::GripPose p = lp::hold_grip(t, ahead, up, lp::hip_low(t, 1), lp::hip_high(t, 1), 0.8);
+  return p.gap == 0.0;
+}
+
+}  // namespace
+
+TEST(Troupe, ADisabledGripAllowsAnySeparation) {
+  const lp::GripReach off;
+  EXPECT_FALSE(off.enabled());
+  EXPECT_TRUE(std::isinf(off.max_separation(0.0)));
+  EXPECT_GT(off.max_separation(0.0), 0.0);
+}
+
+// Below the table's separation the tail dancer holds the belt whatever the head dancer's hip
+// height in its band; a little beyond it, at some height in the band it cannot.
+TEST(Troupe, TheTableAgreesWithThePosingFunction) {
+  const lp::Troupe t;
+  const lp::GripReach grip(t);
+  ASSERT_TRUE(grip.enabled());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> dz_of(-1.2, 1.2), share(0.0, 1.0);
+  int held = 0, missed = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double dz = dz_of(rng);
+    const double limit = grip.max_separation(dz);
+    const double nearest = grip.min_separation(dz);
+    if (!(nearest <= limit)) continue;
+    const double lo = lp::hip_low(t, 0), hi = lp::hip_high(t, 0);
+    const double inside = nearest + (limit - nearest) * share(rng);
+    for (int k = 0; k <= 8; ++k)
+      EXPECT_TRUE(holds(t, inside, dz, lo + (hi - lo) * k / 8))
+          << "dz " << dz << " separation " << inside << " in [" << nearest << ", " << limit << "]";
+    ++held;
+    // The table is exact at its samples and takes the narrower neighbour between them.
+    const double step = lp::GripReach::kDzStep;
+    const double widest = std::max(grip.max_separation(dz - step), grip.max_separation(dz + step));
+    bool any_miss = false;
+    for (int k = 0; k <= 24; ++k)
+      any_miss = any_miss || !holds(t, widest + 0.03, dz, lo + (hi - lo) * k / 24);
+    EXPECT_TRUE(any_miss) << "dz " << dz << ": 3 cm beyond the table still held everywhere";
+    missed += any_miss;
+  }
+  EXPECT_GT(held, 200);
+  EXPECT_EQ(missed, held);
+}
+
+// The shape the performers give it: widest near level plates, shrinking as either dancer stands
+// higher, and nowhere beyond a straight-armed reach from a full bow.
+TEST(Troupe, TheReachIsWidestOnLevelPlates) {
+  const lp::Troupe t;
+  const lp::GripReach grip(t);
+  const double level = grip.max_separation(0.0);
+  const double longest = t.grip_back + t.tail.trunk() + t.tail.arm();
+  EXPECT_GT(level, 1.0);
+  EXPECT_LT(level, longest);
+  EXPECT_LT(grip.max_separation(0.6), level);
+  EXPECT_LT(grip.max_separation(-0.6), level);
+  EXPECT_EQ(grip.max_separation(2.5), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(grip.max_separation(-2.5), -std::numeric_limits<double>::infinity());
+}
+
+// A taller tail dancer reaches further: the model reads the performers, not constants.
+TEST(Troupe, ATallerTailDancerReachesFurther) {
+  lp::Troupe t;
+  const double base = lp::GripReach(t).max_separation(0.0);
+  t.tail.height = 1.9;
+  EXPECT_GT(lp::GripReach(t).max_separation(0.0), base + 0.05);
+}
+
+TEST(Troupe, HoldGripLeansOnlyAsFarAsItMust) {
+  const lp::Troupe t;
+  const double lo = lp::hip_low(t, 1), hi = lp::hip_high(t, 1);
+  const lp::GripPose near = lp::hold_grip(t, 0.4, 0.95, lo, hi, 0.8);
+  const lp::GripPose far = lp::hold_grip(t, 0.9, 0.95, lo, hi, 0.8);
+  EXPECT_EQ(near.gap, 0.0);
+  EXPECT_EQ(far.gap, 0.0);
+  EXPECT_LT(near.lean, far.lean);
+  const lp::GripPose beyond = lp::hold_grip(t, 2.0, 0.95, lo, hi, 0.8);
+  EXPECT_GT(beyond.gap, 0.5);
+}
