@@ -204,11 +204,14 @@ std::string plan_svg(const Piles& piles, const std::vector<Configuration>& confi
       return Vec2{m.x(w.x), m.y(w.y)};
     };
 
-    // Each leg's visits: the start, then every landing numbered by its global step.
+    // Each leg's visits: the start, then every landing numbered by its global move; and per
+    // landing whether the leg got there in a jump (its dancer's both feet moved at once).
     std::vector<Mark> marks;
     std::vector<std::vector<PileIndex>> paths(kLegCount);
-    auto visit = [&](int leg, PileIndex pile, std::string label) {
+    std::vector<std::vector<bool>> jumped(kLegCount);
+    auto visit = [&](int leg, PileIndex pile, std::string label, bool jump) {
       paths[leg].push_back(pile);
+      jumped[leg].push_back(jump);
       for (Mark& mk : marks) {
         if (mk.leg == leg && mk.pile == pile) {
           mk.labels.push_back(std::move(label));
@@ -218,25 +221,44 @@ std::string plan_svg(const Piles& piles, const std::vector<Configuration>& confi
       marks.push_back({leg, pile, {std::move(label)}});
     };
     for (int k = 0; k < kLegCount; ++k)
-      visit(k, first[k], "S");
-    for (std::size_t i = 1; i < configurations.size(); ++i)
-      for (int k = 0; k < kLegCount; ++k)
-        if (configurations[i][k] != configurations[i - 1][k])
-          visit(k, configurations[i][k], std::to_string(i));
+      visit(k, first[k], "S", false);
+    for (std::size_t i = 1; i < configurations.size(); ++i) {
+      const Configuration& a = configurations[i - 1];
+      const Configuration& b = configurations[i];
+      for (int k = 0; k < kLegCount; ++k) {
+        if (b[k] == a[k]) continue;
+        const int partner = k ^ 1;
+        visit(k, b[k], std::to_string(i), b[partner] != a[partner]);
+      }
+    }
 
-    // Paths, one polyline per leg through its own quadrant of each plate
+    // Paths, one per leg through its own quadrant of each plate: straight for a step, an arc
+    // bulging to the leg's own side for a jump (a flight, not a stride).
     s += "<g class=\"paths\" fill=\"none\" stroke-width=\"2.2\" stroke-linejoin=\"round\" "
          "stroke-linecap=\"round\" stroke-opacity=\"0.9\">\n";
     for (int k = 0; k < kLegCount; ++k) {
       if (paths[k].size() < 2) continue;
-      s += "<polyline class=\"path leg" + std::to_string(k + 1) + "\" stroke=\"" + leg_colour(k) +
-           "\" points=\"";
-      for (std::size_t j = 0; j < paths[k].size(); ++j) {
-        Vec2 p = spot(k, paths[k][j]);
-        if (j) s += ' ';
-        s += num(p.x) + "," + num(p.y);
+      s += "<path class=\"path leg" + std::to_string(k + 1) + "\" stroke=\"" + leg_colour(k) +
+           "\" d=\"";
+      Vec2 from = spot(k, paths[k][0]);
+      s += "M" + num(from.x) + "," + num(from.y);
+      int arcs = 0;
+      for (std::size_t j = 1; j < paths[k].size(); ++j) {
+        const Vec2 to = spot(k, paths[k][j]);
+        if (jumped[k][j]) {
+          // Control point off the chord's middle, a third of its length to the leg's side.
+          const Vec2 chord = to - from;
+          const double side = k % 2 == 0 ? 1.0 : -1.0;
+          const Vec2 normal{chord.y * side, -chord.x * side};  // page y points down
+          const Vec2 c = from + 0.5 * chord + (1.0 / 3.0) * normal;
+          s += " Q" + num(c.x) + "," + num(c.y) + " " + num(to.x) + "," + num(to.y);
+          ++arcs;
+        } else {
+          s += " L" + num(to.x) + "," + num(to.y);
+        }
+        from = to;
       }
-      s += "\"/>\n";
+      s += "\" data-jumps=\"" + std::to_string(arcs) + "\"/>\n";
     }
     s += "</g>\n";
 
@@ -319,8 +341,8 @@ std::string plan_svg(const Piles& piles, const std::vector<Configuration>& confi
        "\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/><text x=\"" + num(lx + 116) + "\" y=\"" +
        num(ly) + "\" dy=\"0.35em\">goal</text>\n";
   s += "<text x=\"" + num(lx + 160) + "\" y=\"" + num(ly) +
-       "\" dy=\"0.35em\">arrow: facing T \u2192 H; S: start plate; n: step at which the leg "
-       "landed</text>\n";
+       "\" dy=\"0.35em\">arrow: facing T \u2192 H; S: start plate; n: move at which the leg "
+       "landed; arc: a jump</text>\n";
   s += "</g>\n</svg>\n";
   return s;
 }

@@ -19,12 +19,13 @@ struct SvgOptions {
 // `configurations` may be empty (just the field) or a plan from start to goal.
 //
 // Drawn, back to front: plates at true radius filled by a height ramp with their index; each
-// leg's path as a polyline; the start (black, dashed) and goal (red, dashed) stances with an
-// arrow T -> H; and per leg one marker on every plate it stands on, placed in that leg's own
-// quadrant of the plate (front-left, front-right, back-left, back-right relative to the
-// start-to-goal direction) and labelled "S" for the start and the global step numbers 1..N at
-// which the leg landed there. Each marker is a <g class="mark leg{1..4}"> so tools and tests
-// can find them. Output is deterministic: the same input gives the same bytes.
+// leg's path (straight for a step, an arc for a jump: both feet of its dancer moved); the start
+// (black, dashed) and goal (red, dashed) stances with an arrow T -> H; and per leg one marker on
+// every plate it stands on, placed in that leg's own quadrant of the plate (front-left,
+// front-right, back-left, back-right relative to the start-to-goal direction) and labelled "S" for
+// the start and the global step numbers 1..N at which the leg landed there. Each marker is a <g
+// class="mark leg{1..4}"> so tools and tests can find them. Output is deterministic: the same input
+// gives the same bytes.
 std::string plan_svg(const Piles& piles, const std::vector<Configuration>& configurations,
                      const SvgOptions& options = {});
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -161,6 +162,39 @@ TEST(PlanSvg, PlanShowsLegColoursAndNumbersEveryFootstep) {
   EXPECT_EQ(starts, kLegCount);
   EXPECT_EQ(shown, landed);
   EXPECT_EQ(int(shown.size()), int(plan.size()) - 1);
+}
+
+// A dancer's jump (both its feet move in one transition) is drawn as an arc for each of those
+// legs; steps stay straight. Here the head dancer jumps one row and the tail dancer two.
+TEST(PlanSvg, JumpsAreArcsAndStepsAreStraight) {
+  Piles piles = lane(6);
+  Configuration q{{at(2, 0), at(2, 1), at(0, 0), at(0, 1)}};
+  std::vector<Configuration> plan{q};
+  q[kHeadLeft] = at(3, 0);  // a step
+  plan.push_back(q);
+  q[kHeadLeft] = at(4, 0);  // the head dancer's jump
+  q[kHeadRight] = at(4, 1);
+  plan.push_back(q);
+  q[kTailLeft] = at(2, 0);  // the tail dancer's jump
+  q[kTailRight] = at(2, 1);
+  plan.push_back(q);
+  const std::string svg = plan_svg(piles, plan);
+  ASSERT_TRUE(well_formed(svg));
+  const std::regex path("<path class=\"path leg(\\d)\"[^>]* d=\"([^\"]*)\" data-jumps=\"(\\d+)\"");
+  std::map<int, std::pair<int, int>> found;  // leg -> (arcs drawn, data-jumps)
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator();
+       ++it) {
+    const std::string d = (*it)[2];
+    found[std::stoi((*it)[1])] = {int(std::count(d.begin(), d.end(), 'Q')), std::stoi((*it)[3])};
+  }
+  EXPECT_EQ(found[1], std::pair(1, 1));  // stepped, then jumped
+  EXPECT_EQ(found[2], std::pair(1, 1));
+  EXPECT_EQ(found[3], std::pair(1, 1));
+  EXPECT_EQ(found[4], std::pair(1, 1));
+  // Leg 1's step is a straight segment before its arc.
+  const std::size_t leg1 = svg.find("class=\"path leg1\"");
+  const std::size_t line = svg.find(" L", leg1), arc = svg.find(" Q", leg1);
+  EXPECT_LT(line, arc);
 }
 
 TEST(PlanSvg, MarkersOfDifferentLegsOnOnePlateDoNotOverlap) {
