@@ -23,6 +23,7 @@ target_link_libraries(anim_bench PRIVATE liondance::anim liondance::shot benchma
 target_include_directories(anim_bench PRIVATE ${PROJECT_SOURCE_DIR})
 liondance_target_defaults(anim_bench)
 
-# One frame posed and skinned: both dancers and the costume, default assets (docs/anim.md,
-# "Assets, skinning and export"; budget 5 ms).
+# One frame posed and skinned: both dancers and the costume, default assets (docs/cast.md,
+# "Benchmark"; budget 5 ms).
 target_sources(anim_bench PRIVATE skinning_bench.cpp)
+target_link_libraries(anim_bench PRIVATE liondance::cast)

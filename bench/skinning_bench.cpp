@@ -4,9 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "anim/cast.h"
-#include "anim/lion_rig.h"
-#include "anim/skinning.h"
+#include "cast/cast.h"
+#include "cast/lion_rig.h"
+#include "cast/skinning.h"
 #include "planner/layout.h"
 #include "planner/search.h"
 
@@ -16,7 +16,7 @@ using namespace liondance;
 
 struct Shot {
   std::unique_ptr<anim::Performance> performance;
-  std::unique_ptr<anim::Cast> cast;
+  std::unique_ptr<cast::Cast> cast;
 };
 
 const Shot& competition_shot() {
@@ -26,24 +26,24 @@ const Shot& competition_shot() {
     const planner::Plan plan = planner.plan(layout.start, layout.goal);
     Shot s;
     s.performance = std::make_unique<anim::Performance>(layout.piles, plan.configurations);
-    s.cast = std::make_unique<anim::Cast>(anim::make_cast(*s.performance));
+    s.cast = std::make_unique<cast::Cast>(cast::make_cast(*s.performance));
     return s;
   }();
   return shot;
 }
 
-void skin_frame_bench(benchmark::State& state, anim::SkinMethod method) {
+void skin_frame_bench(benchmark::State& state, cast::SkinMethod method) {
   const Shot& shot = competition_shot();
-  std::vector<std::vector<anim::SkinnedMesh>> out(3);
+  std::vector<std::vector<cast::SkinnedMesh>> out(3);
   double t = 0.0;
   std::size_t vertices = 0;
   for (auto _ : state) {
-    const anim::LionRig rig = anim::lion_rig(shot.performance->pose_at(t));
-    const std::vector<anim::CastMember> members = shot.cast->members();
+    const cast::LionRig rig = cast::lion_rig(shot.performance->pose_at(t));
+    const std::vector<cast::CastMember> members = shot.cast->members();
     vertices = 0;
     for (std::size_t i = 0; i < members.size(); ++i) {
-      anim::skin_into(*members[i].character, rig, method, members[i].prefix, out[i]);
-      for (const anim::SkinnedMesh& m : out[i])
+      cast::skin_into(*members[i].character, rig, method, members[i].prefix, out[i]);
+      for (const cast::SkinnedMesh& m : out[i])
         vertices += m.positions.size() / 3;
     }
     benchmark::DoNotOptimize(out.data());
@@ -54,10 +54,10 @@ void skin_frame_bench(benchmark::State& state, anim::SkinMethod method) {
 }
 
 void pose_and_skin_lbs(benchmark::State& state) {
-  skin_frame_bench(state, anim::SkinMethod::kLinear);
+  skin_frame_bench(state, cast::SkinMethod::kLinear);
 }
 void pose_and_skin_dqs(benchmark::State& state) {
-  skin_frame_bench(state, anim::SkinMethod::kDualQuaternion);
+  skin_frame_bench(state, cast::SkinMethod::kDualQuaternion);
 }
 
 }  // namespace

@@ -15,8 +15,8 @@ add_executable(liondance
 target_include_directories(liondance PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(liondance PRIVATE LIONDANCE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(liondance PRIVATE
-  liondance::shot liondance::pipeline liondance::farm liondance::planner liondance::anim liondance::render
-  liondance::compare CLI11::CLI11
+  liondance::shot liondance::pipeline liondance::farm liondance::planner liondance::anim
+  liondance::cast liondance::render liondance::compare CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt)
 liondance_target_defaults(liondance)
 install(TARGETS liondance RUNTIME DESTINATION bin)

@@ -12,15 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "anim/asset_generator.h"
-#include "anim/cast.h"
-#include "anim/costume_stretch.h"
-#include "anim/lion_rig.h"
 #include "anim/performance.h"
 #include "anim/quality.h"
 #include "anim/rehearsal.h"
-#include "anim/shot_export.h"
-#include "anim/skinning.h"
+#include "cast/asset_generator.h"
+#include "cast/cast.h"
+#include "cast/costume_stretch.h"
+#include "cast/lion_rig.h"
+#include "cast/shot_export.h"
+#include "cast/skinning.h"
 #include "cli/commands.h"
 #include "cli/contact_sheet.h"
 #include "cli/rehearsal_summary.h"
@@ -51,7 +51,7 @@ int bad_input(const std::string& message) {
   return kExitBadInput;
 }
 
-std::string table(const anim::QualityReport& q, const anim::ShotStretch& s) {
+std::string table(const anim::QualityReport& q, const cast::ShotStretch& s) {
   std::string out;
   auto row = [&](const std::string& name, const std::string& value) {
     out += fmt::format("  {:<34} {}\n", name, value);
@@ -86,7 +86,7 @@ std::string table(const anim::QualityReport& q, const anim::ShotStretch& s) {
   return out;
 }
 
-ordered_json report_json(const anim::QualityReport& q, const anim::ShotStretch& s,
+ordered_json report_json(const anim::QualityReport& q, const cast::ShotStretch& s,
                          const std::string& shot_file) {
   auto num = [](double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); };
   ordered_json j;
@@ -140,8 +140,8 @@ SheetMesh pile_mesh(const planner::Piles& piles) {
   return m;
 }
 
-std::array<float, 3> display_colour(const anim::Character& c, const std::string& material) {
-  for (const anim::Material& m : c.asset().materials)
+std::array<float, 3> display_colour(const cast::Character& c, const std::string& material) {
+  for (const cast::Material& m : c.asset().materials)
     if (m.name == material) {
       std::array<float, 3> out;
       for (int k = 0; k < 3; ++k)  // linear base colour to display (gamma 2.2 is plenty here)
@@ -152,7 +152,7 @@ std::array<float, 3> display_colour(const anim::Character& c, const std::string&
 }
 
 void write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::Performance& perf,
-                 const anim::Cast& cast) {
+                 const cast::Cast& cast) {
   const int n = std::max(1, args.sheet_frames);
   std::vector<SheetFrame> frames;
   const SheetMesh piles = pile_mesh(perf.piles());
@@ -161,10 +161,10 @@ void write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::Pe
     SheetFrame f;
     f.label = fmt::format("t {:.2f} s", t);
     f.meshes.push_back(piles);
-    const anim::LionRig rig = anim::lion_rig(perf.pose_at(t));
-    for (const anim::CastMember& member : cast.members())
-      for (anim::SkinnedMesh& m :
-           anim::skin(*member.character, rig, anim::SkinMethod::kLinear, member.prefix)) {
+    const cast::LionRig rig = cast::lion_rig(perf.pose_at(t));
+    for (const cast::CastMember& member : cast.members())
+      for (cast::SkinnedMesh& m :
+           cast::skin(*member.character, rig, cast::SkinMethod::kLinear, member.prefix)) {
         SheetMesh s;
         s.positions = std::move(m.positions);
         s.indices = std::move(m.indices);
@@ -181,11 +181,11 @@ void write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::Pe
 }
 
 int run_animate(const AnimateArgs& args) {
-  anim::ExportOptions export_options;
+  cast::ExportOptions export_options;
   if (args.interpolation == "linear")
-    export_options.interpolation = anim::Interpolation::kLinear;
+    export_options.interpolation = cast::Interpolation::kLinear;
   else if (args.interpolation == "cubic")
-    export_options.interpolation = anim::Interpolation::kCubicSpline;
+    export_options.interpolation = cast::Interpolation::kCubicSpline;
   else
     return bad_input("unknown --interpolation '" + args.interpolation + "' (use linear or cubic)");
   if (args.fps_option->count() > 0 &&
@@ -224,9 +224,9 @@ int run_animate(const AnimateArgs& args) {
   // Animate (from the rehearsal's searches: no second search), and bind the characters.
   auto performance = std::make_unique<anim::Performance>(input.piles, plan.configurations,
                                                          shot.animation.rhythm, rehearsal.search);
-  std::unique_ptr<anim::Cast> cast;
+  std::unique_ptr<cast::Cast> cast;
   try {
-    cast = std::make_unique<anim::Cast>(pipeline::make_shot_cast(shot, *performance));
+    cast = std::make_unique<cast::Cast>(pipeline::make_shot_cast(shot, *performance));
   } catch (const shot::ShotError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
@@ -235,14 +235,14 @@ int run_animate(const AnimateArgs& args) {
     return e.exit_code;
   }
 
-  if (!args.glb.empty()) anim::export_shot_glb(*performance, *cast, args.glb, export_options);
+  if (!args.glb.empty()) cast::export_shot_glb(*performance, *cast, args.glb, export_options);
   if (!args.contact_sheet.empty()) write_sheet(args, shot, *performance, *cast);
 
   if (args.report || args.json) {
     anim::QualityOptions q;
     q.fps = fps;
     anim::QualityReport quality = anim::measure_quality(*performance, q);
-    const anim::ShotStretch stretch = anim::measure_costume_stretch(*performance, *cast, fps);
+    const cast::ShotStretch stretch = cast::measure_costume_stretch(*performance, *cast, fps);
     quality.costume_stretch = stretch.max_ratio;
     if (args.json)
       std::cout << report_json(quality, stretch, shot.file).dump(2) << "\n";

@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "anim/asset_generator.h"
-#include "anim/gltf_io.h"
+#include "cast/asset_generator.h"
+#include "cast/gltf_io.h"
 #include "cli/commands.h"
 
 namespace liondance::cli {
@@ -30,14 +30,14 @@ int run_assets(const AssetsArgs& args) {
   }
   const struct {
     const char* file;
-    anim::CharacterAsset asset;
-  } assets[] = {{anim::kDancerAssetFile, anim::default_dancer_asset()},
-                {anim::kCostumeAssetFile, anim::default_costume_asset()}};
+    cast::CharacterAsset asset;
+  } assets[] = {{cast::kDancerAssetFile, cast::default_dancer_asset()},
+                {cast::kCostumeAssetFile, cast::default_costume_asset()}};
   for (const auto& a : assets) {
     const fs::path path = fs::path(args.out) / a.file;
-    anim::write_character_glb(a.asset, path);
+    cast::write_character_glb(a.asset, path);
     std::size_t vertices = 0, triangles = 0;
-    for (const anim::SkinPrimitive& p : a.asset.primitives) {
+    for (const cast::SkinPrimitive& p : a.asset.primitives) {
       vertices += p.vertex_count();
       triangles += p.indices.size() / 3;
     }

@@ -14,6 +14,7 @@ add_library(liondance_pipeline
 add_library(liondance::pipeline ALIAS liondance_pipeline)
 target_include_directories(liondance_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(liondance_pipeline
-  PUBLIC liondance::shot liondance::anim liondance::render liondance::planner liondance::core
+  PUBLIC liondance::shot liondance::anim liondance::cast liondance::render liondance::planner
+         liondance::core
   PRIVATE OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 liondance_target_defaults(liondance_pipeline)

@@ -7,10 +7,10 @@
 #include <string>
 #include <utility>
 
-#include "anim/cast.h"
-#include "anim/lion_rig.h"
 #include "anim/performance.h"
-#include "anim/skinning.h"
+#include "cast/cast.h"
+#include "cast/lion_rig.h"
+#include "cast/skinning.h"
 #include "pipeline/performance_cache.h"
 #include "pipeline/plan_cache.h"
 #include "pipeline/stage.h"
@@ -62,7 +62,7 @@ struct Production::Impl {
   bool from_cache = false;
   bool performance_from_cache = false;
   std::unique_ptr<anim::Performance> performance;
-  std::unique_ptr<anim::Cast> cast;
+  std::unique_ptr<cast::Cast> cast;
   std::unique_ptr<render::ColourConfig> colour;
   Stage stage;
   double path_heading = 0.0;  // radians, the lion's overall direction of travel
@@ -149,7 +149,7 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
          << "or lower fps";
     throw ProductionError(what.str(), 2);
   }
-  d.cast = std::make_unique<anim::Cast>(make_shot_cast(shot, *d.performance));
+  d.cast = std::make_unique<cast::Cast>(make_shot_cast(shot, *d.performance));
   const std::string config =
       shot.output.colour_config.empty() ? "" : shot.resolve(shot.output.colour_config).string();
   try {
@@ -225,19 +225,19 @@ render::Scene Production::scene(int frame) const {
   const double t = time_of(frame), half = 0.5 * s.render.shutter / s.animation.fps;
   const bool blur = s.render.motion_steps > 1 && half > 0;
   const anim::Performance& perf = *d.performance;
-  const anim::FrameMeshes meshes = anim::skin_frame(
-      d.cast->members(), [&](double ti) { return anim::lion_rig(perf.pose_at(ti)); },
+  const cast::FrameMeshes meshes = cast::skin_frame(
+      d.cast->members(), [&](double ti) { return cast::lion_rig(perf.pose_at(ti)); },
       blur ? t - half : t, blur ? t + half : t, blur ? s.render.motion_steps : 1);
   for (std::size_t m = 0; m < meshes.steps.front().size(); ++m) {
     render::Mesh mesh;
-    const anim::SkinnedMesh& first = meshes.steps.front()[m];
+    const cast::SkinnedMesh& first = meshes.steps.front()[m];
     mesh.name = first.name;
     mesh.material = first.material;
     mesh.indices = first.indices;
     for (std::size_t v = 0; v + 1 < first.uvs.size(); v += 2)
       mesh.uvs.push_back({first.uvs[v], first.uvs[v + 1]});
     for (const auto& step : meshes.steps) {
-      const anim::SkinnedMesh& sm = step[m];
+      const cast::SkinnedMesh& sm = step[m];
       std::vector<render::Vec3> p, n;
       p.reserve(sm.positions.size() / 3);
       n.reserve(sm.normals.size() / 3);
@@ -292,10 +292,10 @@ render::RenderSettings Production::settings(int frame, int threads) const {
 namespace {
 
 // The shot's character sources; a missing asset file is a ShotError naming its field.
-anim::CastSources cast_sources(const shot::Shot& shot) {
-  anim::CastSources sources;
+cast::CastSources cast_sources(const shot::Shot& shot) {
+  cast::CastSources sources;
   const auto& chars = shot.animation.characters;
-  auto source = [&](const char* role) -> std::optional<anim::CharacterSource> {
+  auto source = [&](const char* role) -> std::optional<cast::CharacterSource> {
     auto it = chars.find(role);
     if (it == chars.end()) return std::nullopt;
     const std::filesystem::path path = shot.resolve(it->second.asset);
@@ -303,7 +303,7 @@ anim::CastSources cast_sources(const shot::Shot& shot) {
     if (!std::filesystem::is_regular_file(path, ec))
       throw shot::ShotError(shot.file, it->second.pointer, it->second.line,
                             "character asset not found: " + path.string());
-    return anim::CharacterSource{path, it->second.joint_map};
+    return cast::CharacterSource{path, it->second.joint_map};
   };
   sources.head_dancer = source(chars.count("dancer") ? "dancer" : "head_dancer");
   sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
@@ -313,10 +313,10 @@ anim::CastSources cast_sources(const shot::Shot& shot) {
 
 }  // namespace
 
-anim::Cast make_shot_cast(const shot::Shot& shot, const anim::Performance& performance) {
-  const anim::CastSources sources = cast_sources(shot);
+cast::Cast make_shot_cast(const shot::Shot& shot, const anim::Performance& performance) {
+  const cast::CastSources sources = cast_sources(shot);
   try {
-    return anim::make_cast(performance, sources);
+    return cast::make_cast(performance, sources);
   } catch (const std::exception& e) {
     // The error names the asset's file: blame the field that gave it.
     for (const auto& [role, c] : shot.animation.characters)

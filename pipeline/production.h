@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "anim/cast.h"
+#include "cast/cast.h"
 #include "render/scene.h"
 #include "shot/shot.h"
 
@@ -64,7 +64,7 @@ class Production {
 // The shot's characters (lion.characters, else the generated ones) bound to `performance`. A
 // missing or unusable asset is a shot::ShotError naming the lion.characters field that gave it
 // (ProductionError, exit 2, when the message names no asset of the shot).
-anim::Cast make_shot_cast(const shot::Shot& shot, const anim::Performance& performance);
+cast::Cast make_shot_cast(const shot::Shot& shot, const anim::Performance& performance);
 
 // "renders/<shot>.####.exr" for shot "a/b/default.json", frame 7: "renders/default.0007.exr".
 std::filesystem::path expand_pattern(const std::string& pattern, const std::string& shot_name,

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "anim/cast.h"
+#include "cast/cast.h"
 #include "render/colour.h"
 
 namespace liondance::pipeline {
@@ -66,7 +66,7 @@ render::Mesh empty_mesh(const char* name, const char* material) {
 
 }  // namespace
 
-Stage make_stage(const shot::Shot& shot, const anim::Cast& cast,
+Stage make_stage(const shot::Shot& shot, const cast::Cast& cast,
                  const render::ColourConfig& colour) {
   Stage stage;
   const std::string lin = colour.linear_rec709(), work = colour.working_space();
@@ -157,8 +157,8 @@ Stage make_stage(const shot::Shot& shot, const anim::Cast& cast,
   }
 
   // The cast's materials (names are unique per asset; the first one of a name wins).
-  for (const anim::CastMember& member : cast.members())
-    for (const anim::Material& am : member.character->asset().materials) {
+  for (const cast::CastMember& member : cast.members())
+    for (const cast::Material& am : member.character->asset().materials) {
       if (std::any_of(stage.materials.begin(), stage.materials.end(),
                       [&](const render::Material& m) { return m.name == am.name; }))
         continue;

@@ -8,7 +8,7 @@
 #include "render/scene.h"
 #include "shot/shot.h"
 
-namespace liondance::anim {
+namespace liondance::cast {
 struct Cast;
 }
 namespace liondance::render {
@@ -29,7 +29,7 @@ inline constexpr const char* kPoleMaterial = "stage_pole";
 inline constexpr const char* kPlateMaterial = "stage_plate";
 inline constexpr const char* kFloorMaterial = "stage_floor";
 
-Stage make_stage(const shot::Shot& shot, const anim::Cast& cast,
+Stage make_stage(const shot::Shot& shot, const cast::Cast& cast,
                  const render::ColourConfig& colour);
 
 }  // namespace liondance::pipeline

@@ -1,0 +1,34 @@
+#pragma once
+// Procedural character assets: the dancer (body, skin, trousers, shoes) and the lion costume
+// (a rigid head with eyes, mouth and horn; a body cloth and tail skinned to both dancers).
+// Deterministic: the same skeletons give bitwise the same assets (and .glb bytes).
+
+#include "anim/skeleton.h"
+#include "cast/character_asset.h"
+#include "cast/lion_rig.h"
+
+namespace liondance::cast {
+
+// Joints named as in skeleton.h ("pelvis", "l_knee", ...), bound in the skeleton's rest pose at
+// the origin. Primitives: "body" (shirt, sleeves), "skin" (head, neck, hands), "trousers",
+// "shoes", each with its own material of the same name prefixed "dancer_".
+CharacterAsset generate_dancer(const anim::Skeleton& skeleton);
+
+// Joints named as rig targets (lion_rig.h: "lion_head", "head.chest", "tail.pelvis",
+// "lion_tail", ...), bound in `bind` (costume_bind_rig). Primitives: "lion_head", "lion_eyes",
+// "lion_pupils", "lion_mouth", "lion_horn" (rigid on lion_head), "lion_cloth" (the body cloth
+// from the head's back rim over both dancers to the tail) and "lion_tail".
+CharacterAsset generate_lion_costume(const LionRig& bind);
+
+// The committed defaults (scenes/assets/dancer.glb and lion_costume.glb): both dancers of
+// make_skeleton()'s standard height, the costume bound in costume_bind_rig of those.
+CharacterAsset default_dancer_asset();
+LionRig default_costume_bind_rig();
+CharacterAsset default_costume_asset();
+inline constexpr const char* kDancerAssetFile = "dancer.glb";
+inline constexpr const char* kCostumeAssetFile = "lion_costume.glb";
+
+// The costume's cloth primitives (whose stretch is measured).
+inline constexpr const char* kClothPrimitives[] = {"lion_cloth", "lion_tail"};
+
+}  // namespace liondance::cast
