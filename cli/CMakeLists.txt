@@ -4,6 +4,7 @@ add_executable(liondance
   compare_command.cpp
   contact_sheet.cpp
   farm_command.cpp
+  performers_command.cpp
   main.cpp
   piles_command.cpp
   plan_command.cpp

@@ -28,5 +28,6 @@ Runner add_animate_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_farm_command(CLI::App& app);
+Runner add_performers_command(CLI::App& app);
 
 }  // namespace liondance::cli

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   add(cli::add_compare_command);
   add(cli::add_render_command);
   add(cli::add_farm_command);
+  add(cli::add_performers_command);
 
   try {
     app.parse(argc, argv);

@@ -3,8 +3,12 @@ add_library(liondance_planner
   connection_bound.cpp
   field.cpp
   layout.cpp
+  layout_competition.cpp
+  layout_fields.cpp
   legality.cpp
+  move.cpp
   plan_svg.cpp
+  reach_svg.cpp
   search.cpp
   troupe.cpp
 )

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <utility>
 
 namespace liondance::planner {
 
@@ -49,11 +51,11 @@ struct Span {
   double nearest = std::numeric_limits<double>::infinity();
   double farthest = -std::numeric_limits<double>::infinity();
 };
-Span ahead_span(const Troupe& t, double up, double lo, double hi) {
+Span ahead_span(const Troupe& t, const std::vector<Shoulder>& leans, double up, double lo,
+                double hi) {
   const double r = t.reach * t.tail.arm();
   Span span;
-  for (int i = 0; i <= kLeanSteps; ++i) {
-    const Shoulder s = shoulder(t, t.lean_max * i / kLeanSteps);
+  for (const Shoulder& s : leans) {
     const double centre = up - s.up;
     const double v = centre < lo ? lo - centre : centre > hi ? centre - hi : 0.0;
     if (v > r) continue;
@@ -125,25 +127,37 @@ GripPose hold_grip(const Troupe& t, double ahead, double up, double lo, double h
 }
 
 GripReach::GripReach(const Troupe& t) {
+  static std::mutex mutex;
+  static std::vector<std::pair<Troupe, std::shared_ptr<const std::vector<Entry>>>> built;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& [troupe, table] : built)
+    if (troupe == t) {
+      table_ = table;
+      return;
+    }
   const int n = int(std::lround((kDzMax - kDzMin) / kDzStep)) + 1;
   auto table = std::make_shared<std::vector<Entry>>(n);
   const double head_lo = hip_low(t, 0), head_hi = hip_high(t, 0);
   const double tail_lo = hip_low(t, 1), tail_hi = hip_high(t, 1);
   const double back = t.grip_back * t.head.scale(), above = t.grip_up * t.head.scale();
+  std::vector<Shoulder> leans;
+  for (int i = 0; i <= kLeanSteps; ++i)
+    leans.push_back(shoulder(t, t.lean_max * i / kLeanSteps));
   constexpr int kHeadSamples = 12;
   for (int i = 0; i < n; ++i) {
     const double dz = kDzMin + i * kDzStep;
     Entry e{-kInf, kInf};  // the worst case over the head dancer's hip heights
     for (int k = 0; k <= kHeadSamples; ++k) {
       const double head_hip = head_lo + (head_hi - head_lo) * k / kHeadSamples;
-      const Span span = ahead_span(t, dz + head_hip + above, tail_lo, tail_hi);
+      const Span span = ahead_span(t, leans, dz + head_hip + above, tail_lo, tail_hi);
       e.min = std::max(e.min, span.nearest + back);
       e.max = std::min(e.max, span.farthest + back);
     }
     if (e.min > e.max) e = {kInf, -kInf};
     (*table)[i] = e;
   }
-  table_ = std::move(table);
+  table_ = table;
+  built.emplace_back(t, std::move(table));
 }
 
 double GripReach::max_separation(double dz) const {

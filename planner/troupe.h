@@ -38,6 +38,8 @@ struct Performer {
     return (Proportions::kShoulder - Proportions::kWrist + Proportions::kGripHand) * height;
   }
   double scale() const { return height / 1.75; }
+
+  friend bool operator==(const Performer&, const Performer&) = default;
 };
 
 // The two dancers, the postures the grip model lets them take, and the costume.
@@ -61,6 +63,8 @@ struct Troupe {
   // feet midpoints can never stand further apart than this less the head's overhang.
   double costume_length = 2.2;
   double head_overhang = 0.6;
+
+  friend bool operator==(const Troupe&, const Troupe&) = default;
 };
 
 // Where the tail dancer's hands hold the waist from, for one moment: its hip height above its
@@ -88,6 +92,7 @@ GripPose hold_grip(const Troupe& troupe, double ahead, double up, double hip_low
 class GripReach {
  public:
   GripReach() = default;
+  // Tabulated once per troupe and process (a few tens of ms), then shared.
   explicit GripReach(const Troupe& troupe);
 
   bool enabled() const { return table_ != nullptr; }

@@ -318,10 +318,20 @@ class Reader : public detail::FieldReader {
         {"min_separation", &planner::Limits::min_separation},
         {"max_separation", &planner::Limits::max_separation},
     };
+    // Zero is meaningful for these: no jumps, no plate shared.
+    static constexpr Field kMayBeZero[] = {
+        {"max_jump", &planner::Limits::max_jump},
+        {"max_jump_up", &planner::Limits::max_jump_up},
+        {"max_jump_down", &planner::Limits::max_jump_down},
+        {"shared_plate_radius", &planner::Limits::shared_plate_radius},
+    };
     std::vector<std::string_view> known;
     for (const Field& f : kFields)
       known.push_back(f.name);
+    for (const Field& f : kMayBeZero)
+      known.push_back(f.name);
     known.push_back("max_swing_lift");
+    known.push_back("grip");
     only(v, pointer, known);
     planner::Limits limits = shot_limits();
     std::map<std::string, bool> read;  // false: given but not readable
@@ -329,6 +339,14 @@ class Reader : public detail::FieldReader {
       read[f.name] = field(v, pointer, f.name, [&](const JsonValue& x, const std::string& at) {
         limits.*f.member = positive_number(x, at);
       });
+    for (const Field& f : kMayBeZero)
+      field(v, pointer, f.name, [&](const JsonValue& x, const std::string& at) {
+        limits.*f.member = non_negative_number(x, at);
+      });
+    // The grip (L7) is on in shot files: the animated tail dancer must hold the belt.
+    field(v, pointer, "grip", [&](const JsonValue& x, const std::string& at) {
+      if (!boolean(x, at)) limits.grip = planner::GripReach();
+    });
     // Absent or null: no swing clearance test. Zero is meaningful (nothing may stick up).
     field(v, pointer, "max_swing_lift", [&](const JsonValue& x, const std::string& at) {
       if (x.kind != Kind::kNull) limits.max_swing_lift = non_negative_number(x, at);
@@ -576,6 +594,17 @@ std::string planner_input_json(const PlannerInput& input) {
     out += "\": ";
     append_exact(out, limits[i].second);
   }
+  for (const auto& [name, value] :
+       {std::pair{"max_jump", l.max_jump}, std::pair{"max_jump_up", l.max_jump_up},
+        std::pair{"max_jump_down", l.max_jump_down},
+        std::pair{"shared_plate_radius", l.shared_plate_radius}}) {
+    out += ",\n      \"";
+    out += name;
+    out += "\": ";
+    append_exact(out, value);
+  }
+  out += ",\n      \"grip\": ";
+  out += l.grip.enabled() ? "true" : "false";
   if (!std::isinf(l.max_swing_lift)) {  // infinite means off: the field is left out
     out += ",\n      \"max_swing_lift\": ";
     append_exact(out, l.max_swing_lift);

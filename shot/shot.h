@@ -53,23 +53,22 @@ class ShotError : public std::runtime_error {
 };
 
 // What shot files plan with where the planner library's defaults suit the paper's planner but
-// not an animated lion (docs/planner.md, Limits and Cost): the connection term on
-// (lion.costs.connection), and the dancers allowed closer (lion.limits.min_separation), so
-// that the tail dancer's hands stay on the waist more often; the rehearsal replans the few
-// steps where the animator's joint ranges cannot take it.
-inline constexpr double kShotConnection = 3.0;
+// not an animated lion (docs/planner.md, Limits): the grip (L7) on, from the performers
+// (planner/troupe.h), so that every plan is one the tail dancer can hold together; the
+// separation's maximum from the costume's length; and the dancers allowed closer. The soft
+// connection cost is off: the grip is a hard condition now.
 inline constexpr double kShotMinSeparation = 0.6;
 
 inline planner::CostWeights shot_costs() {
-  planner::CostWeights c;
-  c.connection = kShotConnection;
-  return c;
+  return {};
 }
 
-// The planner's limits for shot files: the dancers may stand closer than the library's default.
 inline planner::Limits shot_limits() {
+  const planner::Troupe troupe;
   planner::Limits l;
   l.min_separation = kShotMinSeparation;
+  l.max_separation = planner::costume_separation(troupe);
+  l.grip = planner::GripReach(troupe);
   return l;
 }
 
@@ -78,7 +77,6 @@ struct PlannerInput {
   planner::Configuration start;
   planner::Configuration goal;
   planner::Limits limits = shot_limits();
-  // The planner's costs with the connection term on: an animated lion stays in one piece.
   planner::CostWeights costs = shot_costs();
 };
 

@@ -89,22 +89,29 @@ TEST(ParseShot, MinimalFileTakesDefaults) {
   EXPECT_EQ(in.limits.max_height_gap, d.max_height_gap);
   EXPECT_EQ(in.limits.min_separation, kShotMinSeparation);  // closer for shots
   EXPECT_LT(kShotMinSeparation, d.min_separation);
-  EXPECT_EQ(in.limits.max_separation, d.max_separation);
+  // The costume's length bounds the separation, and the grip (L7) is on: both from the
+  // performers the animator poses.
+  EXPECT_EQ(in.limits.max_separation, planner::costume_separation(planner::Troupe{}));
+  EXPECT_TRUE(in.limits.grip.enabled());
+  EXPECT_FALSE(d.grip.enabled());
+  EXPECT_EQ(in.limits.max_jump, d.max_jump);
+  EXPECT_EQ(in.limits.shared_plate_radius, d.shared_plate_radius);
   EXPECT_TRUE(std::isinf(in.limits.max_swing_lift));
   const planner::CostWeights c = shot_costs();
   EXPECT_EQ(in.costs.step, c.step);
   EXPECT_EQ(in.costs.distance, c.distance);
   EXPECT_EQ(in.costs.climb, c.climb);
   EXPECT_EQ(in.costs.posture, c.posture);
-  EXPECT_EQ(in.costs.connection, kShotConnection);    // on for shots
-  EXPECT_EQ(planner::CostWeights{}.connection, 0.0);  // the planner's own: the paper's cost
+  EXPECT_EQ(in.costs.connection, 0.0);  // the grip is a hard condition: no soft term needed
 }
 
 TEST(ParseShot, ReadsEveryLimitAndCost) {
   std::string text = edit(R"("goal": [3, 2, 1, 0])", R"("goal": [0, 1, 2, 3],
     "limits": {"max_step": 1.1, "max_step_up": 0.4, "max_step_down": 0.7, "min_spread": 0.3,
                "max_spread": 0.9, "max_height_gap": 0.5, "min_separation": 0.8,
-               "max_separation": 1.5, "max_swing_lift": 0.35},
+               "max_separation": 1.5, "max_swing_lift": 0.35, "max_jump": 1.7,
+               "max_jump_up": 0.45, "max_jump_down": 0.9, "shared_plate_radius": 0.0,
+               "grip": false},
     "costs": {"step": 0.2, "distance": 2.0, "climb": 0.0, "posture": 0.3, "connection": 0.0})");
   PlannerInput in = parse_shot(text, "t.json").planner;
   EXPECT_EQ(in.goal, (planner::Configuration{{0, 1, 2, 3}}));
@@ -117,6 +124,11 @@ TEST(ParseShot, ReadsEveryLimitAndCost) {
   EXPECT_DOUBLE_EQ(in.limits.min_separation, 0.8);
   EXPECT_DOUBLE_EQ(in.limits.max_separation, 1.5);
   EXPECT_DOUBLE_EQ(in.limits.max_swing_lift, 0.35);
+  EXPECT_DOUBLE_EQ(in.limits.max_jump, 1.7);
+  EXPECT_DOUBLE_EQ(in.limits.max_jump_up, 0.45);
+  EXPECT_DOUBLE_EQ(in.limits.max_jump_down, 0.9);
+  EXPECT_EQ(in.limits.shared_plate_radius, 0.0);
+  EXPECT_FALSE(in.limits.grip.enabled());
   EXPECT_DOUBLE_EQ(in.costs.step, 0.2);
   EXPECT_DOUBLE_EQ(in.costs.distance, 2.0);
   EXPECT_DOUBLE_EQ(in.costs.climb, 0.0);
@@ -506,6 +518,10 @@ TEST(ShotErrors, LimitsAndCosts) {
                     "/lion/limits/min_separation", 13);
   EXPECT_SHOT_ERROR(with(R"(    "limits": {"max_swing_lift": -0.1})"),
                     "/lion/limits/max_swing_lift", 11);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"max_jump": -1})"), "/lion/limits/max_jump", 11);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"shared_plate_radius": "big"})"),
+                    "/lion/limits/shared_plate_radius", 11);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"grip": 1})"), "/lion/limits/grip", 11);
   EXPECT_TRUE(std::isinf(parse_shot(with(R"(    "limits": {"max_swing_lift": null})"), "t")
                              .planner.limits.max_swing_lift));
   EXPECT_SHOT_ERROR(with(R"(    "costs": {"step": 0.1,
@@ -727,6 +743,8 @@ TEST(PlannerInputJson, RoundTripsWithinAMillimetre) {
   in.limits.max_step = 1.05;
   in.limits.min_spread = 0.123456789;
   in.limits.max_swing_lift = 0.4;
+  in.limits.max_jump = 1.55;
+  in.limits.grip = planner::GripReach();
   in.costs.posture = 0.0001;
   in.costs.climb = 0.0;
   in.costs.connection = 1.25;
@@ -746,6 +764,8 @@ TEST(PlannerInputJson, RoundTripsWithinAMillimetre) {
   EXPECT_NEAR(out.limits.min_spread, 0.123456789, 1e-9);
   EXPECT_NEAR(out.limits.max_swing_lift, 0.4, 1e-9);
   EXPECT_NEAR(out.limits.max_separation, planner::Limits{}.max_separation, 1e-9);
+  EXPECT_NEAR(out.limits.max_jump, 1.55, 1e-9);
+  EXPECT_FALSE(out.limits.grip.enabled());
   EXPECT_NEAR(out.costs.posture, 0.0001, 1e-12);
   EXPECT_EQ(out.costs.climb, 0.0);
   EXPECT_EQ(out.costs.connection, 1.25);
