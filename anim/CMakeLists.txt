@@ -6,6 +6,10 @@ add_library(liondance_anim
   rhythm.cpp
   body.cpp
   performance.cpp
+  timeline.cpp
+  keys.cpp
+  posture.cpp
+  legs.cpp
   rehearsal.cpp
   quality.cpp
 )
