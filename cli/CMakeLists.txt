@@ -8,7 +8,6 @@ add_executable(liondance
   main.cpp
   piles_command.cpp
   plan_command.cpp
-  rehearsal_summary.cpp
   render_command.cpp
   render_gltf_command.cpp
   version_command.cpp

@@ -14,7 +14,6 @@
 
 #include "anim/performance.h"
 #include "anim/quality.h"
-#include "anim/rehearsal.h"
 #include "cast/asset_generator.h"
 #include "cast/cast.h"
 #include "cast/costume_stretch.h"
@@ -23,7 +22,7 @@
 #include "cast/skinning.h"
 #include "cli/commands.h"
 #include "cli/contact_sheet.h"
-#include "cli/rehearsal_summary.h"
+#include "pipeline/planning.h"
 #include "pipeline/production.h"
 #include "planner/search.h"
 #include "shot/shot.h"
@@ -204,26 +203,23 @@ int run_animate(const AnimateArgs& args) {
   const double fps = args.fps_option->count() > 0 ? args.fps : shot.animation.fps;
   export_options.fps = fps;
 
-  // Plan the footsteps.
+  // Plan the moves, on the road render takes (pipeline/planning.h): the same moves.
   const shot::PlannerInput& input = shot.planner;
-  anim::Rehearsal rehearsal;
+  pipeline::ShotPlan shot_plan;
   try {
-    // Planned and rehearsed as render does it (pipeline/plan_cache.h): the same footsteps.
-    planner::Planner planner(input.piles, input.limits, input.costs);
-    rehearsal = anim::rehearse(planner, input.start, input.goal, {}, shot.animation.rhythm);
+    shot_plan = pipeline::plan_shot(input);
   } catch (const std::invalid_argument& e) {
     return bad_input(shot.file + ": " + e.what());
   }
-  const planner::Plan& plan = rehearsal.plan;
+  const planner::Plan& plan = shot_plan.plan;
   if (plan.status != planner::PlanStatus::kFound) {
     std::cerr << "liondance animate: " << shot.file << ": " << planner::status_name(plan.status)
               << ": " << plan.reason << "\n";
     return plan.status == planner::PlanStatus::kNoPath ? kExitNoPath : kExitGaveUp;
   }
 
-  // Animate (from the rehearsal's searches: no second search), and bind the characters.
-  auto performance = std::make_unique<anim::Performance>(input.piles, plan.configurations,
-                                                         shot.animation.rhythm, rehearsal.search);
+  auto performance =
+      std::make_unique<anim::Performance>(input.piles, plan.configurations, shot.animation.rhythm);
   std::unique_ptr<cast::Cast> cast;
   try {
     cast = std::make_unique<cast::Cast>(pipeline::make_shot_cast(shot, *performance));
@@ -254,7 +250,6 @@ int run_animate(const AnimateArgs& args) {
                              performance->frame_count(fps), fps);
     if (!args.glb.empty()) std::cout << ", glTF " << args.glb;
     if (!args.contact_sheet.empty()) std::cout << ", contact sheet " << args.contact_sheet;
-    std::cout << rehearsal_summary(rehearsal);
     std::cout << "\n";
   }
   return kExitOk;

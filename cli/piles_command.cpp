@@ -59,9 +59,11 @@ int run_piles(const PilesArgs& args) {
   if (!tall) return bad_input("--tall must be a whole number >= 0, got '" + args.tall + "'");
   options.tall = *tall;
 
+  const planner::Limits input_limits = shot::PlannerInput{}.limits;
   planner::Layout layout;
   try {
-    layout = planner::generate_layout(options, planner::Limits{});
+    // Checked with the limits the written shot plans with: what it writes, it can cross.
+    layout = planner::generate_layout(options, input_limits);
   } catch (const std::invalid_argument& e) {
     return bad_input(e.what());
   }

@@ -14,12 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "anim/rehearsal.h"
 #include "cli/commands.h"
 #include "cli/number_arg.h"
-#include "cli/rehearsal_summary.h"
 #include "core/atomic_file.h"
-#include "planner/connection_bound.h"
+#include "pipeline/planning.h"
+#include "planner/move.h"
 #include "planner/plan_svg.h"
 #include "planner/search.h"
 #include "shot/shot.h"
@@ -38,7 +37,6 @@ struct PlanArgs {
   std::string algorithm;
   double weight = 0.0;
   std::string max_expansions;
-  bool no_rehearsal = false;
   CLI::Option* algorithm_option = nullptr;
   CLI::Option* weight_option = nullptr;
   CLI::Option* max_expansions_option = nullptr;
@@ -48,26 +46,42 @@ ordered_json configuration_json(const planner::Configuration& q) {
   return ordered_json::array({q[0], q[1], q[2], q[3]});
 }
 
-// How connected the plan keeps the lion against what the field allows (planner.md, Connection
-// bound): the plan's widest reach and the least widest reach of any legal path.
-struct Connection {
-  planner::WidestReach widest;
-  planner::ConnectionBound bound;
-};
-
-std::string connection_summary(const Connection& c) {
-  std::string out =
-      fmt::format("; widest reach {:.2f} m (configuration {})", c.widest.reach, c.widest.index);
-  if (c.bound.status != planner::PlanStatus::kFound)
-    return out + ", the field's least not found within the search limit";
-  if (c.widest.reach <= c.bound.reach + 1e-9)
-    return out +
-           fmt::format(", the least the field allows ({})", planner::to_string(c.bound.widest));
-  return out + fmt::format(", the field allows {:.2f} m", c.bound.reach);
+ordered_json moves_json(const std::vector<planner::Move>& moves) {
+  ordered_json out = ordered_json::array();
+  for (const planner::Move& m : moves) {
+    ordered_json legs = ordered_json::array();
+    for (const planner::LegMove& l : m.legs) {
+      ordered_json leg = {{"leg", l.leg + 1}, {"from", l.from}, {"to", l.to}};
+      if (m.kind != planner::MoveKind::kPivot) {
+        leg["distance"] = std::round(l.distance * 1e3) / 1e3;
+        leg["dz"] = std::round(l.dz * 1e3) / 1e3;
+      }
+      legs.push_back(std::move(leg));
+    }
+    out.push_back({{"kind", planner::move_kind_name(m.kind)},
+                   {"configuration", m.from_configuration},
+                   {"turn_degrees", std::round(m.turn * 1800.0 / M_PI) / 10.0},
+                   {"legs", std::move(legs)}});
+  }
+  return out;
 }
 
-ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
-                       const anim::Rehearsal* rehearsal, const Connection* connection) {
+// "14 steps, 3 jumps, 2 lion jumps, 1 pivot": the pivots come on top of the transitions.
+std::string moves_summary(const std::vector<planner::Move>& moves) {
+  int count[4] = {};
+  for (const planner::Move& m : moves)
+    ++count[int(m.kind)];
+  static const char* const kNames[4][2] = {
+      {"step", "steps"}, {"jump", "jumps"}, {"lion jump", "lion jumps"}, {"pivot", "pivots"}};
+  std::string out;
+  for (int k = 0; k < 4; ++k)
+    if (count[k])
+      out += fmt::format("{}{} {}", out.empty() ? "" : ", ", count[k], kNames[k][count[k] != 1]);
+  return out;
+}
+
+ordered_json plan_json(const pipeline::ShotPlan& shot_plan, const std::string& shot_file) {
+  const planner::Plan& plan = shot_plan.plan;
   ordered_json j;
   j["status"] = planner::status_name(plan.status);
   j["algorithm"] = planner::algorithm_name(plan.algorithm);
@@ -76,6 +90,7 @@ ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
     for (const planner::Configuration& q : plan.configurations)
       configurations.push_back(configuration_json(q));
     j["configurations"] = std::move(configurations);
+    j["moves"] = moves_json(shot_plan.moves);
     ordered_json footsteps = ordered_json::array();
     for (const planner::Footstep& f : plan.footsteps())
       footsteps.push_back({{"leg", f.leg + 1}, {"from", f.from}, {"to", f.to}});
@@ -83,15 +98,9 @@ ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
     j["cost"] = plan.cost;
     // JSON has no infinity; an unbounded (greedy) result says null.
     j["bound"] = std::isfinite(plan.bound) ? ordered_json(plan.bound) : ordered_json(nullptr);
-    if (connection) {
-      ordered_json c = {{"widest_reach", connection->widest.reach},
-                        {"widest_at", connection->widest.index}};
-      const bool bounded = connection->bound.status == planner::PlanStatus::kFound;
-      c["least_widest_reach"] = bounded ? ordered_json(connection->bound.reach) : nullptr;
-      c["least_widest_configuration"] =
-          bounded ? configuration_json(connection->bound.widest) : nullptr;
-      j["connection"] = std::move(c);
-    }
+    if (std::isfinite(shot_plan.grip.metres))
+      j["grip"] = {{"least_margin", shot_plan.grip.metres},
+                   {"at_configuration", shot_plan.grip.configuration}};
   } else {
     j["reason"] = plan.reason;
     if (plan.closest) j["closest"] = configuration_json(*plan.closest);
@@ -99,15 +108,6 @@ ordered_json plan_json(const planner::Plan& plan, const std::string& shot_file,
   j["expanded"] = plan.expanded;
   j["generated"] = plan.generated;
   j["seconds"] = plan.seconds;
-  if (rehearsal)
-    j["rehearsal"] = {{"replans", rehearsal->rounds},
-                      {"avoided_steps", rehearsal->avoided.size()},
-                      {"unavoidable_steps", rehearsal->unavoidable.size()},
-                      {"first_faulty_samples", rehearsal->first_faulty_samples},
-                      {"faulty_samples", rehearsal->faulty_samples},
-                      {"grip_replans", rehearsal->grip_rounds},
-                      {"first_off_waist_samples", rehearsal->first_off_waist_samples},
-                      {"off_waist_samples", rehearsal->off_waist_samples}};
   j["shot"] = shot_file;
   return j;
 }
@@ -138,7 +138,7 @@ std::string format_json(const ordered_json& j) {
 std::string svg_title(const std::string& shot_file, const planner::Plan& plan) {
   std::string name = std::filesystem::path(shot_file).filename().string();
   if (plan.status == planner::PlanStatus::kFound)
-    return fmt::format("{}: {} steps, cost {:.2f} ({})", name, plan.configurations.size() - 1,
+    return fmt::format("{}: {} moves, cost {:.2f} ({})", name, plan.configurations.size() - 1,
                        plan.cost, planner::algorithm_name(plan.algorithm));
   return fmt::format("{}: {}", name, planner::status_name(plan.status));
 }
@@ -192,28 +192,16 @@ int run_plan(const PlanArgs& args) {
   }
   const shot::PlannerInput& input = shot.planner;
 
-  planner::Plan plan;
-  std::optional<anim::Rehearsal> rehearsal;
-  std::optional<Connection> connection;
+  pipeline::ShotPlan shot_plan;
   try {
-    planner::Planner planner(input.piles, input.limits, input.costs);
-    if (args.no_rehearsal) {
-      plan = planner.plan(input.start, input.goal, options);
-    } else {
-      rehearsal = anim::rehearse(planner, input.start, input.goal, options, shot.animation.rhythm);
-      plan = rehearsal->plan;
-    }
-    if (plan.status == planner::PlanStatus::kFound)
-      connection = Connection{planner::widest_reach(input.piles, plan.configurations),
-                              planner::connection_bound(planner.field(), input.start, input.goal,
-                                                        options.max_expansions)};
+    shot_plan = pipeline::plan_shot(input, options);
   } catch (const std::invalid_argument& e) {
     // The planner rejects inputs the shot reader cannot judge alone (e.g. field size).
     return bad_input(shot.file + ": " + e.what());
   }
+  const planner::Plan& plan = shot_plan.plan;
 
-  const std::string text = format_json(plan_json(plan, shot.file, rehearsal ? &*rehearsal : nullptr,
-                                                 connection ? &*connection : nullptr));
+  const std::string text = format_json(plan_json(shot_plan, shot.file));
   if (!args.output.empty()) write_file_atomically(args.output, text);
   if (!args.svg.empty()) {
     std::vector<planner::Configuration> drawn;
@@ -229,14 +217,16 @@ int run_plan(const PlanArgs& args) {
   if (args.json) {
     std::cout << text;
   } else if (plan.status == planner::PlanStatus::kFound) {
-    std::cout << fmt::format("{}: found, {} steps, cost {:.3f} ({}", shot.file,
+    std::cout << fmt::format("{}: found, {} moves ({}), cost {:.3f} ({}", shot.file,
                              plan.configurations.empty() ? 0 : plan.configurations.size() - 1,
-                             plan.cost, planner::algorithm_name(plan.algorithm));
+                             moves_summary(shot_plan.moves), plan.cost,
+                             planner::algorithm_name(plan.algorithm));
     if (std::isfinite(plan.bound)) std::cout << fmt::format(", within {:g}x optimal", plan.bound);
     std::cout << fmt::format("), expanded {}, generated {}, {:.3f} ms", plan.expanded,
                              plan.generated, 1e3 * plan.seconds);
-    if (connection) std::cout << connection_summary(*connection);
-    if (rehearsal) std::cout << rehearsal_summary(*rehearsal);
+    if (std::isfinite(shot_plan.grip.metres))
+      std::cout << fmt::format("; grip margin {:.2f} m at its tightest (configuration {})",
+                               shot_plan.grip.metres, shot_plan.grip.configuration);
     std::cout << "\n";
   } else {
     std::cout << fmt::format("{}: {} ({}), expanded {}, generated {}, {:.3f} ms\n", shot.file,
@@ -271,9 +261,6 @@ Runner add_plan_command(CLI::App& app) {
       "--weight", args->weight,
       fmt::format("Weighted A*: cost within this factor of the optimum, >= 1 (default {:g})",
                   defaults.weight));
-  sub->add_flag("--no-rehearsal", args->no_rehearsal,
-                "The planner's own plan, not rehearsed by the animator (animate and render use "
-                "the rehearsed one)");
   args->max_expansions_option =
       sub->add_option("--max-expansions", args->max_expansions,
                       fmt::format("Give up after expanding this many configurations (default {})",

@@ -7,6 +7,7 @@ add_library(liondance_pipeline
   render_log.cpp
   performance_cache.cpp
   plan_cache.cpp
+  planning.cpp
   production.cpp
   review.cpp
   stage.cpp

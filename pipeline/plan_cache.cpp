@@ -10,14 +10,14 @@
 #include "core/fnv.h"
 #include "pipeline/exact_double.h"
 #include "pipeline/frame_digest.h"
+#include "pipeline/planning.h"
 
 namespace liondance::pipeline {
 
 namespace {
 
 // Bump when the planner's results change for the same input.
-constexpr const char* kPlannerRevision = "planner-2";
-constexpr const char* kRehearsalRevision = "rehearsal-4";
+constexpr const char* kPlannerRevision = "planner-3";
 
 bool read_cache(const std::filesystem::path& file, const std::string& key,
                 const shot::PlannerInput& input, planner::Plan& plan) {
@@ -70,10 +70,9 @@ std::string animation_key_text(const shot::PlannerInput& input, const anim::Rhyt
   return text + " " + executable_digest();
 }
 
-CachedPlan cached_plan(const shot::PlannerInput& input, const anim::Rhythm& rhythm,
-                       const std::filesystem::path& dir) {
+CachedPlan cached_plan(const shot::PlannerInput& input, const std::filesystem::path& dir) {
   Fnv1a h;
-  h.add(animation_key_text(input, rhythm) + " " + kRehearsalRevision);
+  h.add(plan_key(input) + " " + executable_digest());
   const std::string key = h.hex();
   CachedPlan out;
   out.file = dir / ("plan-" + key + ".txt");
@@ -81,10 +80,7 @@ CachedPlan cached_plan(const shot::PlannerInput& input, const anim::Rhythm& rhyt
     out.from_cache = true;
     return out;
   }
-  planner::Planner planner(input.piles, input.limits, input.costs);
-  const anim::Rehearsal rehearsal = anim::rehearse(planner, input.start, input.goal, {}, rhythm);
-  out.plan = rehearsal.plan;
-  out.search = rehearsal.search;
+  out.plan = plan_shot(input).plan;
   if (out.plan.status != planner::PlanStatus::kFound) return out;
   std::ostringstream text;
   text << "liondance-plan " << key << " " << out.plan.configurations.size() << " ";

@@ -1,7 +1,7 @@
 #pragma once
-// The shot's plan, computed once (planned and rehearsed by the animator, anim/rehearsal.h) and
-// kept in a file keyed by a hash of everything the plan depends on (piles, start, goal,
-// limits, costs, planner version; the rhythm and this binary's bytes, for the rehearsal), so that
+// The shot's plan, computed once (pipeline/planning.h) and kept in a file keyed by a hash of
+// everything the plan depends on (piles, start, goal, limits, costs, planner version, and this
+// binary's bytes), so that
 // every frame of a range, and every farm task, animates the same footsteps without planning
 // again.
 
@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "anim/rehearsal.h"
+#include "anim/performance.h"
 #include "planner/search.h"
 #include "shot/shot.h"
 
@@ -23,7 +23,7 @@ std::string plan_key(const shot::PlannerInput& input);
 // whatever time, keys alike.
 const std::string& executable_digest();
 
-// plan_key plus what the rehearsal and the animation depend on besides: the rhythm (exact
+// plan_key plus what the animation depends on besides: the rhythm (exact
 // doubles) and this binary (executable_digest). Not hashed: the caches hash it with what else
 // they hold.
 std::string animation_key_text(const shot::PlannerInput& input, const anim::Rhythm& rhythm);
@@ -32,15 +32,14 @@ struct CachedPlan {
   planner::Plan plan;
   std::filesystem::path file;  // where it is cached
   bool from_cache = false;     // read back (true) or planned now (false)
-  // Planned now: the searches of the rehearsed plan's performance (cached_performance
-  // rebuilds it from them instead of searching again).
+  // The searches of the plan's performance when the planning road already ran them
+  // (cached_performance rebuilds it from them instead of searching again); none today.
   std::optional<anim::PerformanceSearch> search;
 };
 
-// Reads `dir`/plan-<key>.txt when it is there and well formed, else plans, rehearses and
-// writes it (atomically). A corrupt cache file is replaced, never trusted. Throws
+// Reads `dir`/plan-<key>.txt when it is there and well formed, else plans and writes it
+// (atomically). A corrupt cache file is replaced, never trusted. Throws
 // std::invalid_argument for an unusable planner input.
-CachedPlan cached_plan(const shot::PlannerInput& input, const anim::Rhythm& rhythm,
-                       const std::filesystem::path& dir);
+CachedPlan cached_plan(const shot::PlannerInput& input, const std::filesystem::path& dir);
 
 }  // namespace liondance::pipeline

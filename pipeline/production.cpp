@@ -120,7 +120,7 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
   d.shot = shot;
   CachedPlan cached;
   try {
-    cached = cached_plan(shot.planner, shot.animation.rhythm, cache_dir);
+    cached = cached_plan(shot.planner, cache_dir);
   } catch (const std::invalid_argument& e) {
     throw ProductionError(shot.file + ": " + e.what(), 2);
   }

@@ -188,21 +188,30 @@ void expect_valid_plan(const json& plan) {
   EXPECT_EQ(as_config(configs.front()),
             std::vector<unsigned>(kGridStart.begin(), kGridStart.end()));
   EXPECT_EQ(as_config(configs.back()), std::vector<unsigned>(kGridGoal.begin(), kGridGoal.end()));
-  const json& steps = plan.at("footsteps");
-  ASSERT_EQ(steps.size(), configs.size() - 1);
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    // Exactly the footstep's leg moves, from its pile to its target.
+  // Each move (pivots aside) takes the configurations one on, moving exactly the legs it lists,
+  // from their piles to their targets.
+  std::size_t i = 0;
+  for (const json& move : plan.at("moves")) {
+    if (move.at("kind") == "pivot") continue;
+    ASSERT_LT(i + 1, configs.size());
+    EXPECT_EQ(move.at("configuration").get<std::size_t>(), i);
     std::vector<unsigned> a = as_config(configs[i]), b = as_config(configs[i + 1]);
-    int leg = steps[i].at("leg").get<int>();
-    ASSERT_GE(leg, 1);
-    ASSERT_LE(leg, 4);
-    EXPECT_EQ(steps[i].at("from").get<unsigned>(), a[leg - 1]) << i;
-    EXPECT_EQ(steps[i].at("to").get<unsigned>(), b[leg - 1]) << i;
+    std::vector<bool> moved(4, false);
+    for (const json& l : move.at("legs")) {
+      const int leg = l.at("leg").get<int>();
+      ASSERT_GE(leg, 1);
+      ASSERT_LE(leg, 4);
+      moved[leg - 1] = true;
+      EXPECT_EQ(l.at("from").get<unsigned>(), a[leg - 1]) << i;
+      EXPECT_EQ(l.at("to").get<unsigned>(), b[leg - 1]) << i;
+    }
     for (int l = 0; l < 4; ++l)
-      if (l != leg - 1) {
-        EXPECT_EQ(a[l], b[l]) << "step " << i << " moves leg " << l + 1;
+      if (!moved[l]) {
+        EXPECT_EQ(a[l], b[l]) << "move " << i << " moves leg " << l + 1 << " unlisted";
       }
+    ++i;
   }
+  EXPECT_EQ(i + 1, configs.size());
   EXPECT_GT(plan.at("cost").get<double>(), 0.0);
   EXPECT_GT(plan.at("expanded").get<long>(), 0);
   EXPECT_GE(plan.at("generated").get<long>(), plan.at("expanded").get<long>());
@@ -235,13 +244,23 @@ TEST(CliPlan, EveryAlgorithm) {
     json plan = json::parse(r.out);
     expect_valid_plan(plan);
     EXPECT_EQ(plan.at("algorithm"), algorithm);
-    // Every plan is at least as wide as the narrowest the field allows, whatever the search.
-    const json& c = plan.at("connection");
-    EXPECT_LT(c.at("widest_at").get<std::size_t>(), plan.at("configurations").size());
-    EXPECT_GE(c.at("widest_reach").get<double>(), c.at("least_widest_reach").get<double>() - 1e-12)
-        << c.dump();
-    EXPECT_GT(c.at("least_widest_reach").get<double>(), 0.0);
-    EXPECT_EQ(c.at("least_widest_configuration").size(), 4u);
+    // Every move is one of the kinds, moving the legs its kind names; every configuration keeps
+    // the grip (L7 is on in shot files), so the least margin is never negative.
+    std::size_t transitions = 0;
+    for (const json& m : plan.at("moves")) {
+      const std::string kind = m.at("kind");
+      const std::size_t legs = m.at("legs").size();
+      const std::size_t expected = kind == "step" ? 1 : kind == "jump" ? 2 : 4;
+      if (kind != "pivot") {
+        EXPECT_EQ(legs, expected) << m.dump();
+        ++transitions;
+      }
+      if (std::string(algorithm) == "bfp") {  // the paper's planner: steps only
+        EXPECT_TRUE(kind == "step" || kind == "pivot") << m.dump();
+      }
+    }
+    EXPECT_EQ(transitions + 1, plan.at("configurations").size());
+    EXPECT_GE(plan.at("grip").at("least_margin").get<double>(), 0.0) << plan.at("grip").dump();
     if (std::string(algorithm) == "bfp") {
       EXPECT_TRUE(plan.at("bound").is_null());
     }
@@ -260,8 +279,8 @@ TEST(CliPlan, HumanSummaryWithoutJson) {
   Result r = run(dir.path(), {"plan", "shot.json", "-o", "plan.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "found")) << describe(r);
-  EXPECT_TRUE(contains(r.out, "steps")) << describe(r);
-  EXPECT_TRUE(contains(r.out, "; widest reach ")) << describe(r);
+  EXPECT_TRUE(contains(r.out, " moves (")) << describe(r);
+  EXPECT_TRUE(contains(r.out, "; grip margin ")) << describe(r);
   EXPECT_FALSE(contains(r.out, "\"configurations\"")) << describe(r);
   expect_valid_plan(json::parse(read_file(dir / "plan.json")));
 }
@@ -320,41 +339,26 @@ TEST(CliPiles, GeneratedGridIsPlannable) {
   EXPECT_EQ(read_file(dir / "x.json"), read_file(dir / "y.json"));
 }
 
-// `plan` rehearses by default: on competition seed 7 the animator cannot perform some of the
-// planner's steps cleanly, so the plan printed is replanned round them (what animate and render
-// use); --no-rehearsal prints the planner's own. (Competition seeds 8, 3 and 1, used before,
-// perform cleanly: seed 8 since the swinging leg's lower bounds, seed 3 since the knee's twist
-// guard takes Newton steps, seed 1 since generated fields are crossable connected.)
-TEST(CliPlan, RehearsedByDefaultOwnPlanOnRequest) {
+// plan and animate take one road (pipeline/planning.h): animate performs the moves plan prints,
+// with no repair stage between; on a competition set at real spacing they include jumps.
+TEST(CliPlan, PlanAndAnimateTakeOneRoadWithJumps) {
   TempDir dir;
-  Result r = run(dir.path(), {"piles", "--layout", "competition", "--seed", "7", "-o", "q.json"});
+  Result r = run(dir.path(), {"piles", "--layout", "competition", "--seed", "2", "-o", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
   r = run(dir.path(), {"plan", "q.json", "--json"});
   ASSERT_EQ(r.code, 0) << describe(r);
-  const json rehearsed = json::parse(r.out);
-  ASSERT_TRUE(rehearsed.contains("rehearsal")) << r.out;
-  EXPECT_GE(rehearsed.at("rehearsal").at("replans").get<int>(), 1) << r.out;
-  EXPECT_GT(rehearsed.at("rehearsal").at("first_faulty_samples").get<int>(), 0) << r.out;
-  EXPECT_EQ(rehearsed.at("rehearsal").at("faulty_samples").get<int>(), 0) << r.out;
-
-  r = run(dir.path(), {"plan", "q.json", "--json", "--no-rehearsal"});
-  ASSERT_EQ(r.code, 0) << describe(r);
-  const json own = json::parse(r.out);
-  EXPECT_FALSE(own.contains("rehearsal")) << r.out;
-  EXPECT_NE(own.at("configurations"), rehearsed.at("configurations"));
-
-  r = run(dir.path(), {"plan", "q.json"});
-  ASSERT_EQ(r.code, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, "rehearsed: 1 replan round 2 steps, 0 faulty samples left"))
-      << describe(r);
-  // animate rehearses as plan does and gives the same account of it, grip rounds included.
-  const std::size_t at = r.out.find("; rehearsed:");
-  ASSERT_NE(at, std::string::npos) << describe(r);
-  const std::string summary = r.out.substr(at);
-  EXPECT_TRUE(contains(summary, "grip replan")) << describe(r);
+  const json plan = json::parse(r.out);
+  EXPECT_FALSE(plan.contains("rehearsal")) << r.out;
+  int jumps = 0;
+  for (const json& m : plan.at("moves"))
+    jumps += m.at("kind") == "jump" || m.at("kind") == "lion_jump";
+  EXPECT_GT(jumps, 0) << r.out;
+  const std::size_t transitions = plan.at("configurations").size() - 1;
   r = run(dir.path(), {"animate", "q.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, summary)) << describe(r);
+  EXPECT_TRUE(contains(r.out, ": " + std::to_string(transitions) + " steps, ")) << describe(r);
+  r = run(dir.path(), {"plan", "q.json", "--no-rehearsal"});
+  EXPECT_NE(r.code, 0) << "the rehearsal is gone, and so is its option";
 }
 
 TEST(CliPiles, DefaultLayoutIsCompetition) {

@@ -29,11 +29,11 @@ shot::PlannerInput input(std::uint64_t seed) {
 TEST(PlanCache, PlansOnceThenReadsTheSamePlanBack) {
   TempDir dir;
   const shot::PlannerInput in = input(1);
-  const CachedPlan first = cached_plan(in, {}, dir.path);
+  const CachedPlan first = cached_plan(in, dir.path);
   ASSERT_EQ(first.plan.status, planner::PlanStatus::kFound);
   EXPECT_FALSE(first.from_cache);
   EXPECT_TRUE(fs::exists(first.file));
-  const CachedPlan second = cached_plan(in, {}, dir.path);
+  const CachedPlan second = cached_plan(in, dir.path);
   EXPECT_TRUE(second.from_cache);
   EXPECT_EQ(second.plan.configurations, first.plan.configurations);
   EXPECT_EQ(second.plan.cost, first.plan.cost);
@@ -76,32 +76,33 @@ TEST(PlanCache, TheExecutableIsKeyedByItsBytes) {
   EXPECT_EQ(text.find(std::to_string(st.st_mtim.tv_sec)), std::string::npos) << text;
 }
 
-// The cached plan is the rehearsed one, and the rehearsal depends on the rhythm too.
-TEST(PlanCache, TheRhythmIsPartOfTheKey) {
+// The plan depends on the planner input alone (no rehearsal replans it for a rhythm): a new
+// tempo reuses it, a new limit plans again.
+TEST(PlanCache, ThePlannerInputIsTheKeyNotTheRhythm) {
   TempDir dir;
-  const shot::PlannerInput in = input(1);
-  anim::Rhythm slow;
-  slow.bpm *= 0.5;
-  const CachedPlan a = cached_plan(in, {}, dir.path);
-  const CachedPlan b = cached_plan(in, slow, dir.path);
+  shot::PlannerInput in = input(1);
+  const CachedPlan a = cached_plan(in, dir.path);
+  EXPECT_FALSE(a.from_cache);
+  EXPECT_TRUE(cached_plan(in, dir.path).from_cache);
+  in.limits.max_jump = 0.0;
+  const CachedPlan b = cached_plan(in, dir.path);
   EXPECT_NE(a.file, b.file);
   EXPECT_FALSE(b.from_cache);
-  EXPECT_TRUE(cached_plan(in, slow, dir.path).from_cache);
 }
 
 TEST(PlanCache, ACorruptOrForeignCacheFileIsReplacedNotTrusted) {
   TempDir dir;
   const shot::PlannerInput in = input(2);
-  const CachedPlan good = cached_plan(in, {}, dir.path);
+  const CachedPlan good = cached_plan(in, dir.path);
   const std::string key = good.file.stem().string().substr(std::string("plan-").size());
   for (const std::string& junk :
        {std::string("liondance-plan ") + key + " 3 1.0\n0 1 2 3\n", std::string(""),
         std::string("liondance-plan 0000000000000000 1 0\n0 0 0 0\nend\n")}) {
     std::ofstream(good.file, std::ios::trunc) << junk;
-    const CachedPlan again = cached_plan(in, {}, dir.path);
+    const CachedPlan again = cached_plan(in, dir.path);
     EXPECT_FALSE(again.from_cache) << junk;
     EXPECT_EQ(again.plan.configurations, good.plan.configurations);
-    EXPECT_TRUE(cached_plan(in, {}, dir.path).from_cache) << "rewritten whole";
+    EXPECT_TRUE(cached_plan(in, dir.path).from_cache) << "rewritten whole";
   }
 }
 
