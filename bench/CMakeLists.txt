@@ -19,8 +19,10 @@ liondance_target_defaults(render_bench)
 
 # The animator: pose_at per frame and building a Performance (docs/anim.md).
 add_executable(anim_bench anim_bench.cpp)
-target_link_libraries(anim_bench PRIVATE liondance::anim liondance::shot benchmark::benchmark)
+target_link_libraries(anim_bench PRIVATE liondance::anim liondance::shot liondance::pipeline
+  benchmark::benchmark)
 target_include_directories(anim_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(anim_bench PRIVATE LIONDANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 liondance_target_defaults(anim_bench)
 
 # One frame posed and skinned: both dancers and the costume, default assets (docs/cast.md,

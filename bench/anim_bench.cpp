@@ -1,6 +1,6 @@
 // Time per pose_at (both dancers, one frame) and per Performance build, on the plan the
-// planner makes for the default competition set; and per rehearsal without and with the grip
-// rounds, on grid seed 3 with a shot file's limits and costs (docs/anim.md, "Benchmark").
+// planner makes for the default competition set; and the default shot planned alone and planned
+// and animated, on the road `liondance animate` takes (docs/anim.md, "Benchmark").
 //
 //   build/bin/anim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "anim/performance.h"
-#include "anim/rehearsal.h"
+#include "pipeline/planning.h"
 #include "planner/layout.h"
 #include "planner/search.h"
 #include "shot/shot.h"
@@ -57,25 +57,37 @@ void build(benchmark::State& state) {
   state.counters["steps"] = double(c.plan.configurations.size() - 1);
 }
 
-// Arg: grip rounds (0: the fault rounds only). Grid seed 3's own plan performs cleanly with the
-// hands off the waist in 6 % of its samples, so the grip rounds replan.
-void rehearse(benchmark::State& state) {
-  const lp::Layout layout = lp::generate_layout({lp::LayoutKind::kGrid, 0, 3, 0});
-  la::RehearsalOptions options;
-  options.grip_rounds = int(state.range(0));
+const liondance::shot::Shot& default_shot() {
+  static const liondance::shot::Shot shot =
+      liondance::shot::load_shot(LIONDANCE_SOURCE_DIR "/scenes/default.json");
+  return shot;
+}
+
+void default_shot_plan(benchmark::State& state) {
+  const liondance::shot::Shot& shot = default_shot();
   for (auto _ : state) {
-    lp::Planner planner(layout.piles, liondance::shot::shot_limits(),
-                        liondance::shot::shot_costs());
-    const la::Rehearsal r = la::rehearse(planner, layout.start, layout.goal, {}, {}, options);
-    benchmark::DoNotOptimize(r.off_waist_samples);
-    state.counters["grip_rounds"] = r.grip_rounds;
-    state.counters["off_waist_samples"] = r.off_waist_samples;
+    const liondance::pipeline::ShotPlan p = liondance::pipeline::plan_shot(shot.planner);
+    benchmark::DoNotOptimize(p.plan.cost);
+    state.counters["moves"] = double(p.moves.size());
+  }
+}
+
+// What `liondance animate` does before it exports: plan, then build the performance (its key
+// and foot-yaw searches).
+void default_shot_plan_and_animate(benchmark::State& state) {
+  const liondance::shot::Shot& shot = default_shot();
+  for (auto _ : state) {
+    const liondance::pipeline::ShotPlan p = liondance::pipeline::plan_shot(shot.planner);
+    const la::Performance perf(shot.planner.piles, p.plan.configurations, shot.animation.rhythm);
+    benchmark::DoNotOptimize(perf.duration());
+    state.counters["moves"] = double(p.moves.size());
   }
 }
 
 }  // namespace
 
-BENCHMARK(rehearse)->Arg(0)->Arg(4)->Unit(benchmark::kSecond)->Iterations(2);
+BENCHMARK(default_shot_plan)->Unit(benchmark::kMillisecond);
+BENCHMARK(default_shot_plan_and_animate)->Unit(benchmark::kMillisecond);
 BENCHMARK(pose_at)->Unit(benchmark::kMicrosecond);
 BENCHMARK(build)->Unit(benchmark::kMillisecond);
 
