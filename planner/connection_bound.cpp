@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "planner/legality.h"
+#include "planner/move.h"
 
 namespace liondance::planner {
 
@@ -72,20 +73,17 @@ ConnectionBound connection_bound(const Field& field, const Configuration& start,
       return out;
     }
     const Configuration q = Configuration::from_key(key);
-    for (int leg = 0; leg < kLegCount; ++leg)
-      for (PileIndex to : field.steps_from(q[leg])) {
-        Configuration next = q;
-        next[leg] = to;
-        if (!is_legal(piles, limits, next)) continue;
-        const double r = std::max(reach, connection_reach(piles, next));
-        const std::uint64_t next_key = next.key();
-        auto [it, inserted] = labels.try_emplace(next_key, Label{r, key, false});
-        if (!inserted) {
-          if (it->second.closed || r >= it->second.reach) continue;
-          it->second = {r, key, false};
-        }
-        open.emplace(r, to_goal(next, r), next_key);
-      }
+    for_each_move(field, q, true,
+                  [&, reach = reach, key = key](const Configuration& next, MoveKind) {
+                    const double r = std::max(reach, connection_reach(piles, next));
+                    const std::uint64_t next_key = next.key();
+                    auto [it, inserted] = labels.try_emplace(next_key, Label{r, key, false});
+                    if (!inserted) {
+                      if (it->second.closed || r >= it->second.reach) return;
+                      it->second = {r, key, false};
+                    }
+                    open.emplace(r, to_goal(next, r), next_key);
+                  });
   }
   return out;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planner/move.h"
+
 namespace liondance::planner {
 
 SpatialGrid::SpatialGrid(const Piles& piles, double cell_size) : cell_(cell_size) {
@@ -79,6 +81,20 @@ double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
 
 }  // namespace
 
+void Field::Graph::reverse(std::size_t n) {
+  // The same edges grouped by target (a counting sort keeps sources in index order).
+  source_start.assign(n + 1, 0);
+  for (PileIndex b : targets)
+    ++source_start[b + 1];
+  for (std::size_t i = 1; i < source_start.size(); ++i)
+    source_start[i] += source_start[i - 1];
+  sources.resize(targets.size());
+  std::vector<std::uint32_t> fill(source_start.begin(), source_start.end() - 1);
+  for (std::size_t a = 0; a < n; ++a)
+    for (PileIndex b : from(PileIndex(a)))
+      sources[fill[b]++] = PileIndex(a);
+}
+
 Field::Field(Piles piles, const Limits& limits) : piles_(std::move(piles)), limits_(limits) {
   if (piles_.size() > kMaxPiles)
     throw std::invalid_argument("a field holds at most " + std::to_string(kMaxPiles) + " piles");
@@ -87,43 +103,73 @@ Field::Field(Piles piles, const Limits& limits) : piles_(std::move(piles)), limi
     max_radius = std::max(max_radius, p.radius);
   grid_ = SpatialGrid(piles_, std::max(limits_.max_step, 0.05));
 
+  // The moving foot passes over every plate its straight path crosses.
   const bool check_swing = std::isfinite(limits_.max_swing_lift);
-  step_start_.assign(piles_.size() + 1, 0);
+  auto clear = [&](PileIndex a, PileIndex b) {
+    if (!check_swing) return true;
+    const Pile& from = piles_[a];
+    const Pile& to = piles_[b];
+    Vec2 mid = 0.5 * (from.ground() + to.ground());
+    double reach = 0.5 * length(to.ground() - from.ground()) + max_radius;
+    double top = std::max(from.height, to.height) + limits_.max_swing_lift;
+    for (PileIndex c : grid_.within(piles_, mid, reach)) {
+      if (c == a || c == b) continue;
+      if (piles_[c].height > top &&
+          distance_to_segment(piles_[c].ground(), from.ground(), to.ground()) < piles_[c].radius)
+        return false;
+    }
+    return true;
+  };
+
+  // A hair wider than the largest limit, so rounding never drops a pair at a boundary.
+  const double radius =
+      (1.0 + 1e-9) *
+      std::max({limits_.max_step, limits_.jumps() ? limits_.max_jump : 0.0, limits_.max_spread});
+  for (Graph* g : {&steps_, &jumps_, &partners_})
+    g->start.assign(piles_.size() + 1, 0);
+  shareable_.resize(piles_.size());
   for (std::size_t a = 0; a < piles_.size(); ++a) {
     const Pile& from = piles_[a];
-    for (PileIndex b : grid_.within(piles_, from.ground(), limits_.max_step)) {
-      if (b == a || !step_within_limits(from, piles_[b], limits_)) continue;
-      if (check_swing) {
-        // The swinging foot passes over every plate its straight path crosses.
-        const Pile& to = piles_[b];
-        Vec2 mid = 0.5 * (from.ground() + to.ground());
-        double reach = 0.5 * length(to.ground() - from.ground()) + max_radius;
-        double top = std::max(from.height, to.height) + limits_.max_swing_lift;
-        bool blocked = false;
-        for (PileIndex c : grid_.within(piles_, mid, reach)) {
-          if (c == a || c == b) continue;
-          if (piles_[c].height > top && distance_to_segment(piles_[c].ground(), from.ground(),
-                                                            to.ground()) < piles_[c].radius)
-            blocked = true;
-        }
-        if (blocked) continue;
-      }
-      step_targets_.push_back(b);
+    shareable_[a] = from.radius >= limits_.shared_plate_radius;
+    for (PileIndex b : grid_.within(piles_, from.ground(), radius)) {
+      if (b == a) continue;
+      const Pile& to = piles_[b];
+      if (step_within_limits(from, to, limits_) && clear(PileIndex(a), b))
+        steps_.targets.push_back(b);
+      if (jump_within_limits(from, to, limits_) && clear(PileIndex(a), b))
+        jumps_.targets.push_back(b);
+      // Squared, as is_legal decides it, so no legal pair is missed at the boundary.
+      const Vec2 v = to.ground() - from.ground();
+      const double spread2 = dot(v, v);
+      if (spread2 >= limits_.min_spread * limits_.min_spread &&
+          spread2 <= limits_.max_spread * limits_.max_spread &&
+          std::abs(to.height - from.height) <= limits_.max_height_gap)
+        partners_.targets.push_back(b);
     }
-    step_start_[a + 1] = std::uint32_t(step_targets_.size());
+    for (Graph* g : {&steps_, &jumps_, &partners_})
+      g->start[a + 1] = std::uint32_t(g->targets.size());
   }
+  for (Graph* g : {&steps_, &jumps_, &partners_})
+    g->reverse(piles_.size());
+}
 
-  // The same edges grouped by target (a counting sort keeps sources in index order).
-  source_start_.assign(piles_.size() + 1, 0);
-  for (PileIndex b : step_targets_)
-    ++source_start_[b + 1];
-  for (std::size_t i = 1; i < source_start_.size(); ++i)
-    source_start_[i] += source_start_[i - 1];
-  step_sources_.resize(step_targets_.size());
-  std::vector<std::uint32_t> fill(source_start_.begin(), source_start_.end() - 1);
-  for (std::size_t a = 0; a < piles_.size(); ++a)
-    for (PileIndex b : steps_from(PileIndex(a)))
-      step_sources_[fill[b]++] = PileIndex(a);
+void Field::landings(PileIndex left, PileIndex right, std::vector<Landing>& out) const {
+  const std::span<const PileIndex> right_can = jumps_from(right);  // ascending
+  auto reaches = [&](PileIndex b) {
+    return std::binary_search(right_can.begin(), right_can.end(), b);
+  };
+  for (PileIndex a : jumps_from(left)) {
+    // Pairs near each other only: the plate itself or one of its L4 partners.
+    bool self_done = !shareable(a) || !reaches(a);
+    for (PileIndex b : partners(a)) {
+      if (!self_done && a < b) {
+        out.push_back({a, a});
+        self_done = true;
+      }
+      if (reaches(b)) out.push_back({a, b});
+    }
+    if (!self_done) out.push_back({a, a});
+  }
 }
 
 }  // namespace liondance::planner

@@ -1,6 +1,7 @@
 #pragma once
-// The pile field with its spatial index, and the step graph it induces: for every pile, the
-// piles one leg can step to from it under the L3 limits (the paper's adjacency preprocessing).
+// The pile field with its spatial index, and the graphs it induces: for every pile, the piles
+// one leg can step to from it under the L3 limits (the paper's adjacency preprocessing), the
+// piles a foot can jump to, and the piles that can stand beside it under one dancer (L4).
 
 #include <cstdint>
 #include <span>
@@ -29,6 +30,12 @@ class SpatialGrid {
   std::vector<PileIndex> cell_piles_;      // cell_piles_[cell_start_[c] .. cell_start_[c+1])
 };
 
+// Where one dancer's two feet land in a jump.
+struct Landing {
+  PileIndex left;
+  PileIndex right;
+};
+
 class Field {
  public:
   Field(Piles piles, const Limits& limits);
@@ -40,23 +47,51 @@ class Field {
   const SpatialGrid& grid() const { return grid_; }
 
   // Piles a foot on `from` may step to (L3: reach, climb and drop; swing clearance when set).
-  std::span<const PileIndex> steps_from(PileIndex from) const {
-    return {step_targets_.data() + step_start_[from], step_targets_.data() + step_start_[from + 1]};
-  }
+  std::span<const PileIndex> steps_from(PileIndex from) const { return steps_.from(from); }
   // Piles from which one step reaches `to` (the step graph reversed; steps are not symmetric
   // because climbing and dropping have different limits).
-  std::span<const PileIndex> steps_to(PileIndex to) const {
-    return {step_sources_.data() + source_start_[to], step_sources_.data() + source_start_[to + 1]};
-  }
+  std::span<const PileIndex> steps_to(PileIndex to) const { return steps_.to(to); }
+  // The same for one foot's jump (max_jump, max_jump_up, max_jump_down); empty when jumps are
+  // off.
+  std::span<const PileIndex> jumps_from(PileIndex from) const { return jumps_.from(from); }
+  std::span<const PileIndex> jumps_to(PileIndex to) const { return jumps_.to(to); }
+  // Piles that can carry a dancer's other foot while one foot stands on `pile`: L4's spread
+  // and height gap, ascending (symmetric). The pile itself is not listed; shareable() says
+  // whether both feet fit on it.
+  std::span<const PileIndex> partners(PileIndex pile) const { return partners_.from(pile); }
+  bool shareable(PileIndex pile) const { return shareable_[pile] != 0; }
+
+  // Where a dancer standing on (left, right) can land in one jump: both feet leave their
+  // plates, each lands within its jump limits, and the two landings are one plate that holds
+  // both feet or a partner pair (L4); L6 and everything involving the other dancer are left to
+  // the caller. Appended to `out` ordered by (left, right).
+  void landings(PileIndex left, PileIndex right, std::vector<Landing>& out) const;
+
+ private:
+  // Edges in CSR form, grouped by source and again by target (sources ascending).
+  struct Graph {
+    std::vector<std::uint32_t> start;
+    std::vector<PileIndex> targets;
+    std::vector<std::uint32_t> source_start;
+    std::vector<PileIndex> sources;
+
+    std::span<const PileIndex> from(PileIndex a) const {
+      return {targets.data() + start[a], targets.data() + start[a + 1]};
+    }
+    std::span<const PileIndex> to(PileIndex b) const {
+      return {sources.data() + source_start[b], sources.data() + source_start[b + 1]};
+    }
+    void reverse(std::size_t n);
+  };
 
  private:
   Piles piles_;
   Limits limits_;
   SpatialGrid grid_;
-  std::vector<std::uint32_t> step_start_;
-  std::vector<PileIndex> step_targets_;
-  std::vector<std::uint32_t> source_start_;
-  std::vector<PileIndex> step_sources_;
+  Graph steps_;
+  Graph jumps_;
+  Graph partners_;
+  std::vector<char> shareable_;
 };
 
 // True when moving a foot from plate a to plate b keeps within the L3 limits.

@@ -1,6 +1,6 @@
 #pragma once
-// The six legality conditions of a configuration and of a transition between two
-// configurations (docs/planner.md, "Legality").
+// The legality conditions of a configuration (L1, L2, L4-L7) and of a move between two
+// configurations (L3, and the lion's jump in flight); docs/planner.md, "Legality".
 
 #include <string>
 #include <vector>
@@ -12,15 +12,16 @@
 namespace liondance::planner {
 
 enum class Condition {
-  kDistinct,    // L1 four different piles
+  kDistinct,    // L1 no pile holds feet of both dancers; one dancer's feet share only big plates
   kTailBehind,  // L2 tail dancer's feet behind the head dancer's
-  kStep,        // L3 one leg moves, within reach, climb and drop (transitions only)
+  kStep,        // L3 one move (a step, a dancer's jump, the lion's jump) within reach
   kFeet,        // L4 spread and height gap of each dancer's feet
   kSeparation,  // L5 distance between the dancers
   kUncrossed,   // L6 each dancer's left foot left of its right foot
+  kGrip,        // L7 the tail dancer's hands hold the head dancer's belt
 };
 
-const char* condition_id(Condition c);    // "L1" ... "L6"
+const char* condition_id(Condition c);    // "L1" ... "L7"
 const char* condition_name(Condition c);  // "distinct piles", ...
 
 struct Violation {
@@ -28,22 +29,39 @@ struct Violation {
   std::string detail;  // e.g. "head dancer's feet 1.23 m apart (max_spread 1.0)"
 };
 
+// Whether one dancer may stand with both feet on this plate (Limits::shared_plate_radius).
+inline bool holds_both_feet(const Pile& plate, const Limits& limits) {
+  return plate.radius >= limits.shared_plate_radius;
+}
+
 // Every failed condition of q, in condition order; empty when q is legal. Indices must be
 // valid pile indices.
 std::vector<Violation> check_configuration(const Piles& piles, const Limits& limits,
                                            const Configuration& q);
 
-// L3 for the step from -> to (exactly one leg moved, within the limits), plus every
-// condition `to` fails.
+// L3 for the move from -> to (one leg, both feet of one dancer, or all four feet, each within
+// its limits; a lion's jump also in flight), plus every condition `to` fails.
 std::vector<Violation> check_transition(const Piles& piles, const Limits& limits,
                                         const Configuration& from, const Configuration& to);
 
 // The same tests as check_configuration without building messages (the search's hot path).
 bool is_legal(const Piles& piles, const Limits& limits, const Configuration& q);
 
-// Soft posture cost of q in [0, 4]: feet spread (each dancer), feet height gap, and the
-// dancers' separation away from its comfortable middle. Zero for an easy stance.
+// A lion's jump from -> to in flight: L2, L5's maximum and L7 at mid-flight and, when the tail
+// dancer lags (Limits::lion_jump_lag), at the head dancer's landing. Feet travel in straight
+// lines over the ground, plate heights in proportion.
+bool flight_is_legal(const Piles& piles, const Limits& limits, const Configuration& from,
+                     const Configuration& to);
+std::vector<Violation> check_flight(const Piles& piles, const Limits& limits,
+                                    const Configuration& from, const Configuration& to);
+
+// Soft posture cost of q in [0, 4]: feet spread (each dancer; none on a shared plate), feet
+// height gap, and the dancers' separation away from its comfortable middle. Zero for an easy
+// stance.
 double posture_cost(const Piles& piles, const Limits& limits, const Configuration& q);
+
+// The head dancer's plates above the tail dancer's: the mean of each dancer's two (L7's dz).
+double dancers_dz(const Piles& piles, const Configuration& q);
 
 // How far the tail dancer must reach for the head dancer's waist in q, in metres of the feet
 // midpoints' horizontal separation: r = separation + max(0, -dz) + 0.2 max(0, dz), dz the head

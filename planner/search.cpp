@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "planner/legality.h"
+#include "planner/move.h"
 #include "planner/text.h"
 
 namespace liondance::planner {
@@ -38,6 +39,25 @@ const char* status_name(PlanStatus s) {
       return "gave_up";
   }
   return "unknown";
+}
+
+double moves_bound(const Limits& limits, const CostWeights& costs, double weight) {
+  if (costs.connection != 0.0) return std::numeric_limits<double>::infinity();
+  // Per kind: its base, and the most its feet's effort can add.
+  auto most = [&](double base, int feet, double reach, double up, double down) {
+    return base + feet * (costs.distance * reach + costs.climb * std::max(up, down));
+  };
+  double low = costs.step;
+  double high = most(costs.step, 1, limits.max_step, limits.max_step_up, limits.max_step_down);
+  if (limits.jumps()) {
+    low = std::min({low, costs.jump, costs.lion_jump});
+    high = std::max(
+        {high, most(costs.jump, 2, limits.max_jump, limits.max_jump_up, limits.max_jump_down),
+         most(costs.lion_jump, 4, limits.max_jump, limits.max_jump_up, limits.max_jump_down)});
+  }
+  high += 4.0 * costs.posture;
+  if (!(low > 0.0)) return std::numeric_limits<double>::infinity();
+  return weight * high / low;
 }
 
 std::vector<Footstep> Plan::footsteps() const {
@@ -109,10 +129,13 @@ class NodeTable {
   std::vector<std::uint32_t> used_;
 };
 
+// A node to expand; or, with `lion_done` finite, the rest of a closed node's lion's jumps:
+// those whose bound on f is above lion_done (partial expansion, docs/planner.md, Search).
 struct OpenEntry {
   double priority;
   double g;
   std::uint32_t node;
+  double lion_done = -std::numeric_limits<double>::infinity();
 };
 
 // Lowest priority first; among equals the deeper node (larger g), then the older node, so
@@ -141,6 +164,17 @@ struct Planner::Impl {
   std::vector<char> closed;
   NodeTable table;
   std::vector<OpenEntry> open;
+  std::vector<Landing> landing_scratch;
+
+  // A dancer's landing pair with its share of a lion's jump's bound on f: the feet's effort
+  // plus the weighted heuristic terms of the two legs.
+  struct Pair {
+    Landing at;
+    Vec2 centre;
+    double effort;
+    double key;
+  };
+  std::vector<Pair> head_pairs, tail_pairs;
 
   Impl(Piles piles, const Limits& limits, const CostWeights& c)
       : field(std::move(piles), limits), costs(c) {
@@ -150,42 +184,52 @@ struct Planner::Impl {
     }
   }
 
-  // Per leg, the cheapest cost of walking that leg alone from each pile to its goal pile over
-  // the step graph (Dijkstra on the reversed graph). Their sum ignores how the legs constrain
-  // each other, so it never overestimates: an admissible, consistent heuristic.
+  // Per leg, the cheapest cost of moving that leg alone from each pile to its goal pile
+  // (Dijkstra on the reversed step and jump graphs), each edge charged the least share of a
+  // move's cost one foot can pay for it: its own effort plus the move's base divided among
+  // the feet that move. Their sum never overestimates: an admissible, consistent heuristic.
   std::array<std::vector<double>, kLegCount> to_goal;
   std::optional<Configuration> tables_for;
+  bool tables_jump = false;
 
-  double edge_cost(PileIndex from, PileIndex to) const {
-    return costs.step + costs.distance * length(ground[to] - ground[from]) +
+  double leg_effort(PileIndex from, PileIndex to) const {
+    const Vec2 v = ground[to] - ground[from];  // sqrt, not hypot: this is the hot path
+    return costs.distance * std::sqrt(dot(v, v)) +
            costs.climb * std::abs(height[to] - height[from]);
   }
+  double jump_share() const { return std::min(costs.jump / 2.0, costs.lion_jump / 4.0); }
 
-  void prepare(const Configuration& goal) {
-    if (tables_for == goal) return;
+  void prepare(const Configuration& goal, bool jumps) {
+    if (tables_for == goal && tables_jump == jumps) return;
     using Item = std::pair<double, PileIndex>;
     std::vector<Item> heap;
+    const double share = jump_share();
     for (int leg = 0; leg < kLegCount; ++leg) {
       std::vector<double>& dist = to_goal[leg];
       dist.assign(field.size(), std::numeric_limits<double>::infinity());
       dist[goal[leg]] = 0.0;
       heap.assign(1, {0.0, goal[leg]});
+      auto relax = [&](PileIndex a, double nd) {
+        if (nd < dist[a]) {
+          dist[a] = nd;
+          heap.push_back({nd, a});
+          std::push_heap(heap.begin(), heap.end(), std::greater<>{});
+        }
+      };
       while (!heap.empty()) {
         std::pop_heap(heap.begin(), heap.end(), std::greater<>{});
         auto [d, b] = heap.back();
         heap.pop_back();
         if (d > dist[b]) continue;
-        for (PileIndex a : field.steps_to(b)) {
-          double nd = d + edge_cost(a, b);
-          if (nd < dist[a]) {
-            dist[a] = nd;
-            heap.push_back({nd, a});
-            std::push_heap(heap.begin(), heap.end(), std::greater<>{});
-          }
-        }
+        for (PileIndex a : field.steps_to(b))
+          relax(a, d + costs.step + leg_effort(a, b));
+        if (jumps)
+          for (PileIndex a : field.jumps_to(b))
+            relax(a, d + share + leg_effort(a, b));
       }
     }
     tables_for = goal;
+    tables_jump = jumps;
   }
 
   double heuristic(const Configuration& q) const {
@@ -193,15 +237,22 @@ struct Planner::Impl {
   }
 
   // `base` plus the soft costs of standing in q, added in that order; the connection term only
-  // when it is on (the paper's cost pays nothing for it in the hot path).
+  // when it is on.
   double plus_soft_costs(double base, const Configuration& q) const {
     double c = base + costs.posture * posture_cost(field.piles(), field.limits(), q);
     if (costs.connection != 0.0) c += costs.connection * connection_cost(field.piles(), q);
     return c;
   }
 
-  double move_cost(PileIndex from, PileIndex to, const Configuration& next) const {
-    return plus_soft_costs(edge_cost(from, to), next);
+  double move_cost(const Configuration& from, const Configuration& to) const {
+    const std::optional<MoveKind> kind = transition_kind(from, to);
+    if (!kind) return 0.0;
+    double base = *kind == MoveKind::kStep   ? costs.step
+                  : *kind == MoveKind::kJump ? costs.jump
+                                             : costs.lion_jump;
+    for (int k = 0; k < kLegCount; ++k)
+      if (from[k] != to[k]) base += leg_effort(from[k], to[k]);
+    return plus_soft_costs(base, to);
   }
 
   std::uint32_t add_node(std::uint64_t key, std::uint32_t from, double cost, double estimate) {
@@ -231,9 +282,29 @@ struct Planner::Impl {
     return path;
   }
 
+  // One dancer's landing pairs out of q with finite heuristic terms, sorted by key.
+  void pairs_of(const Configuration& q, int dancer, double weight, std::vector<Pair>& out) {
+    const int l = 2 * dancer, r = l + 1;
+    out.clear();
+    landing_scratch.clear();
+    field.landings(q[l], q[r], landing_scratch);
+    for (const Landing& at : landing_scratch) {
+      const double hl = to_goal[l][at.left], hr = to_goal[r][at.right];
+      if (std::isinf(hl) || std::isinf(hr)) continue;
+      const double effort = leg_effort(q[l], at.left) + leg_effort(q[r], at.right);
+      out.push_back(
+          {at, 0.5 * (ground[at.left] + ground[at.right]), effort, effort + weight * (hl + hr)});
+    }
+    std::sort(out.begin(), out.end(), [](const Pair& a, const Pair& b) {
+      if (a.key != b.key) return a.key < b.key;
+      return std::pair(a.at.left, a.at.right) < std::pair(b.at.left, b.at.right);
+    });
+  }
+
   Plan search(const Configuration& start, const Configuration& goal, const SearchOptions& o,
               const std::vector<Step>& avoid);
-  std::string unreachable_leg(const Configuration& start, const Configuration& goal) const;
+  std::string unreachable_leg(const Configuration& start, const Configuration& goal,
+                              bool jumps) const;
   std::string blocked_from(const Configuration& q, const Configuration& goal) const;
 };
 
@@ -242,11 +313,14 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
   Plan plan;
   plan.algorithm = options.algorithm;
   const bool greedy = options.algorithm == Algorithm::kBestFirst;
+  const bool jumps = !greedy && field.limits().jumps();
   const double weight = options.algorithm == Algorithm::kAStar ? 1.0 : options.weight;
   plan.bound = greedy ? std::numeric_limits<double>::infinity() : weight;
   const Piles& piles = field.piles();
   const Limits& limits = field.limits();
   const std::uint64_t goal_key = goal.key();
+  const double min_sep2 = limits.min_separation * limits.min_separation;
+  const double max_sep2 = limits.max_separation * limits.max_separation;
 
   std::vector<std::pair<std::uint64_t, std::uint64_t>> avoid_steps;  // sorted keys
   for (const auto& [from, to] : avoid)
@@ -258,10 +332,11 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
   bool inserted = false;
   table.find_or_insert(start.key(), root, inserted, keys);
   auto priority = [&](std::uint32_t n) {
-    // BFP orders by the paper's goodness: distance to the goal plus posture, ignoring the past.
+    // BFP orders by the paper's goodness: distance to the goal plus posture (its weights, 1
+    // and 0.2), ignoring the past.
     if (greedy) {
       Configuration q = Configuration::from_key(keys[n]);
-      return plus_soft_costs(costs.distance * ground_distance(field.piles(), q, goal), q);
+      return ground_distance(piles, q, goal) + 0.2 * posture_cost(piles, limits, q);
     }
     return g[n] + weight * h[n];
   };
@@ -274,62 +349,134 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
     return plan;
   }
 
+  std::optional<std::uint32_t> found;  // BFP: the goal, as soon as it is generated
+  // Offers the successor `next` of node n reached for `cost`.
+  auto offer = [&](std::uint32_t n, const Configuration& next, double cost) {
+    const std::uint64_t key = next.key();
+    if (!avoid_steps.empty() &&
+        std::binary_search(avoid_steps.begin(), avoid_steps.end(), std::pair{keys[n], key}))
+      return;
+    std::uint32_t* slot = table.find_or_insert(key, std::uint32_t(keys.size()), inserted, keys);
+    std::uint32_t m;
+    if (inserted) {
+      m = add_node(key, n, cost, heuristic(next));
+      ++plan.generated;
+    } else {
+      m = *slot;
+      if (closed[m] || cost >= g[m]) return;
+      g[m] = cost;
+      parent[m] = n;
+    }
+    if (greedy && key == goal_key) found = m;
+    open.push_back({priority(m), g[m], m});
+    std::push_heap(open.begin(), open.end(), OpenOrder{});
+  };
+
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), OpenOrder{});
-    OpenEntry top = open.back();
+    const OpenEntry top = open.back();
     open.pop_back();
     const std::uint32_t n = top.node;
-    if (closed[n] || top.g != g[n]) continue;  // a stale duplicate
-    if (keys[n] == goal_key) {                 // A* variants stop when the goal is chosen
-      plan.status = PlanStatus::kFound;
-      plan.cost = g[n];
-      plan.configurations = trace(n);
-      return plan;
-    }
-    closed[n] = 1;
-    if (h[n] < h[closest]) closest = n;
-    if (++plan.expanded > options.max_expansions) {
-      plan.status = PlanStatus::kGaveUp;
-      plan.closest = Configuration::from_key(keys[closest]);
-      plan.reason = "gave up after " + std::to_string(options.max_expansions) +
-                    " expansions (max_expansions); closest configuration reached " +
-                    to_string(*plan.closest);
-      return plan;
-    }
-
-    // Expand: move one leg to any pile in its step list that keeps the lion legal.
+    const bool resumed = std::isfinite(top.lion_done);
+    if (top.g != g[n] || closed[n] != resumed) continue;  // a stale duplicate
     const Configuration q = Configuration::from_key(keys[n]);
     const double gn = g[n];
-    for (int leg = 0; leg < kLegCount; ++leg) {
-      for (PileIndex to : field.steps_from(q[leg])) {
-        Configuration next = q;
-        next[leg] = to;
-        if (std::isinf(to_goal[leg][to]) || !is_legal(piles, limits, next)) continue;
-        const std::uint64_t key = next.key();
-        if (!avoid_steps.empty() &&
-            std::binary_search(avoid_steps.begin(), avoid_steps.end(), std::pair{keys[n], key}))
-          continue;
-        const double cost = gn + move_cost(q[leg], to, next);
-        std::uint32_t* slot = table.find_or_insert(key, std::uint32_t(keys.size()), inserted, keys);
-        std::uint32_t m;
-        if (inserted) {
-          m = add_node(key, n, cost, heuristic(next));
-          ++plan.generated;
-        } else {
-          m = *slot;
-          if (closed[m] || cost >= g[m]) continue;
-          g[m] = cost;
-          parent[m] = n;
-        }
-        if (greedy && key == goal_key) {  // BFP stops as soon as the goal is generated
-          plan.status = PlanStatus::kFound;
-          plan.cost = g[m];
-          plan.configurations = trace(m);
-          return plan;
-        }
-        open.push_back({priority(m), g[m], m});
-        std::push_heap(open.begin(), open.end(), OpenOrder{});
+    if (!resumed) {
+      if (keys[n] == goal_key) {  // A* variants stop when the goal is chosen
+        plan.status = PlanStatus::kFound;
+        plan.cost = gn;
+        plan.configurations = trace(n);
+        return plan;
       }
+      closed[n] = 1;
+      if (h[n] < h[closest]) closest = n;
+      if (++plan.expanded > options.max_expansions) {
+        plan.status = PlanStatus::kGaveUp;
+        plan.closest = Configuration::from_key(keys[closest]);
+        plan.reason = "gave up after " + std::to_string(options.max_expansions) +
+                      " expansions (max_expansions); closest configuration reached " +
+                      to_string(*plan.closest);
+        return plan;
+      }
+
+      // Steps: one leg to any pile in its step list that keeps the lion legal.
+      for (int leg = 0; leg < kLegCount; ++leg) {
+        for (PileIndex to : field.steps_from(q[leg])) {
+          Configuration next = q;
+          next[leg] = to;
+          if (std::isinf(to_goal[leg][to]) || !is_legal(piles, limits, next)) continue;
+          offer(n, next, gn + plus_soft_costs(costs.step + leg_effort(q[leg], to), next));
+          if (found) {  // BFP stops as soon as the goal is generated
+            plan.status = PlanStatus::kFound;
+            plan.cost = g[*found];
+            plan.configurations = trace(*found);
+            return plan;
+          }
+        }
+      }
+      // A dancer's jump: both feet of one dancer to a landing pair, the other dancer stays.
+      if (jumps) {
+        pairs_of(q, 0, weight, head_pairs);
+        pairs_of(q, 1, weight, tail_pairs);
+        for (int dancer = 0; dancer < 2; ++dancer) {
+          const int l = 2 * dancer, r = l + 1;
+          for (const Pair& p : dancer == 0 ? head_pairs : tail_pairs) {
+            Configuration next = q;
+            next[l] = p.at.left;
+            next[r] = p.at.right;
+            if (!is_legal(piles, limits, next)) continue;
+            offer(n, next, gn + plus_soft_costs(costs.jump + p.effort, next));
+          }
+        }
+      }
+    } else {
+      pairs_of(q, 0, weight, head_pairs);
+      pairs_of(q, 1, weight, tail_pairs);
+    }
+    if (!jumps) continue;
+
+    // The lion's jump: every pair of landings, the head dancer's and the tail dancer's. Their
+    // number is the product of the two dancers', so only those whose bound on f (base, effort
+    // and weighted heuristic, all but the posture term) is within reach of the best open entry
+    // are generated now; the node goes back on the open list for the rest, at their least
+    // bound (partial expansion, docs/planner.md).
+    if (head_pairs.empty() || tail_pairs.empty()) continue;
+    const double fixed = gn + costs.lion_jump;
+    const double best = open.empty() ? top.priority : std::max(top.priority, open.front().priority);
+    // A tenth of a lion's jump beyond the best: bounds differ by the feet's small efforts, and
+    // a band that takes only the very best would bring the node back for each of them.
+    const double upto = best + 0.1 * weight * costs.lion_jump;
+    double rest = std::numeric_limits<double>::infinity();
+    for (const Pair& hp : head_pairs) {
+      const double head_part = fixed + hp.key;
+      if (head_part + tail_pairs.front().key > upto) {
+        rest = std::min(rest, head_part + tail_pairs.front().key);
+        break;
+      }
+      // Skip what an earlier round generated: f bounds at or below lion_done.
+      auto first = tail_pairs.begin();
+      if (resumed)
+        first = std::partition_point(tail_pairs.begin(), tail_pairs.end(), [&](const Pair& p) {
+          return head_part + p.key <= top.lion_done;
+        });
+      for (auto it = first; it != tail_pairs.end(); ++it) {
+        const Pair& tp = *it;
+        const double bound = head_part + tp.key;
+        if (bound > upto) {
+          rest = std::min(rest, bound);
+          break;
+        }
+        const Vec2 facing = hp.centre - tp.centre;
+        const double sep2 = dot(facing, facing);
+        if (!(sep2 >= min_sep2) || sep2 > max_sep2) continue;
+        const Configuration next{{hp.at.left, hp.at.right, tp.at.left, tp.at.right}};
+        if (!is_legal(piles, limits, next) || !flight_is_legal(piles, limits, q, next)) continue;
+        offer(n, next, gn + plus_soft_costs(costs.lion_jump + hp.effort + tp.effort, next));
+      }
+    }
+    if (std::isfinite(rest)) {
+      open.push_back({rest, gn, n, upto});
+      std::push_heap(open.begin(), open.end(), OpenOrder{});
     }
   }
 
@@ -341,10 +488,10 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
   return plan;
 }
 
-// A leg whose goal pile lies outside the part of the step graph its start pile reaches can
-// never get there, whatever the other legs do: answer at once, without searching.
-std::string Planner::Impl::unreachable_leg(const Configuration& start,
-                                           const Configuration& goal) const {
+// A leg whose goal pile lies outside the part of the step (and jump) graph its start pile
+// reaches can never get there, whatever the other legs do: answer at once, without searching.
+std::string Planner::Impl::unreachable_leg(const Configuration& start, const Configuration& goal,
+                                           bool jumps) const {
   const std::size_t n = field.size();
   std::vector<char> seen(n);
   std::vector<PileIndex> stack;
@@ -357,11 +504,17 @@ std::string Planner::Impl::unreachable_leg(const Configuration& start,
     while (!stack.empty()) {
       PileIndex a = stack.back();
       stack.pop_back();
-      for (PileIndex b : field.steps_from(a))
+      auto visit = [&](PileIndex b) {
         if (!seen[b]) {
           seen[b] = 1;
           stack.push_back(b);
         }
+      };
+      for (PileIndex b : field.steps_from(a))
+        visit(b);
+      if (jumps)
+        for (PileIndex b : field.jumps_from(a))
+          visit(b);
     }
     if (seen[goal[leg]]) continue;
     PileIndex nearest = start[leg];
@@ -370,12 +523,16 @@ std::string Planner::Impl::unreachable_leg(const Configuration& start,
           length(ground[i] - ground[goal[leg]]) < length(ground[nearest] - ground[goal[leg]]))
         nearest = PileIndex(i);
     const Limits& l = field.limits();
+    std::string chain = "no chain of steps within max_step " + format_text("%.3g m", l.max_step) +
+                        ", max_step_up " + format_text("%.3g m", l.max_step_up) +
+                        " and max_step_down " + format_text("%.3g m", l.max_step_down);
+    if (jumps)
+      chain += ", or jumps within max_jump " + format_text("%.3g m", l.max_jump) +
+               ", max_jump_up " + format_text("%.3g m", l.max_jump_up) + " and max_jump_down " +
+               format_text("%.3g m", l.max_jump_down) + ",";
     return std::string("leg ") + std::to_string(leg + 1) + " (" + leg_name(leg) +
            ") can never reach its goal pile " + std::to_string(goal[leg]) + " from pile " +
-           std::to_string(start[leg]) + ": no chain of steps within max_step " +
-           format_text("%.3g m", l.max_step) + ", max_step_up " +
-           format_text("%.3g m", l.max_step_up) + " and max_step_down " +
-           format_text("%.3g m", l.max_step_down) +
+           std::to_string(start[leg]) + ": " + chain +
            " leads there; the nearest it can get is pile " + std::to_string(nearest) + ", " +
            format_text("%.2f m", length(ground[nearest] - ground[goal[leg]])) + " from it";
   }
@@ -423,14 +580,12 @@ const CostWeights& Planner::costs() const {
   return impl_->costs;
 }
 
-double Planner::step_cost(const Configuration& from, const Configuration& to) const {
-  for (int k = 0; k < kLegCount; ++k)
-    if (from[k] != to[k]) return impl_->move_cost(from[k], to[k], to);
-  return 0.0;
+double Planner::move_cost(const Configuration& from, const Configuration& to) const {
+  return impl_->move_cost(from, to);
 }
 
 double Planner::heuristic(const Configuration& q, const Configuration& goal) const {
-  impl_->prepare(goal);
+  impl_->prepare(goal, impl_->field.limits().jumps());
   return impl_->heuristic(q);
 }
 
@@ -461,8 +616,10 @@ Plan Planner::plan(const Configuration& start, const Configuration& goal,
       return finish(refused);
     }
   }
-  impl_->prepare(goal);
-  if (std::string why = impl_->unreachable_leg(start, goal); !why.empty()) {
+  // BFP is the paper's planner: steps only.
+  const bool jumps = options.algorithm != Algorithm::kBestFirst && impl_->field.limits().jumps();
+  impl_->prepare(goal, jumps);
+  if (std::string why = impl_->unreachable_leg(start, goal, jumps); !why.empty()) {
     refused.reason = why;
     return finish(refused);
   }
