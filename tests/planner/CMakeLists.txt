@@ -2,6 +2,8 @@ liondance_test(planner_test
   SOURCES
     legality_test.cpp
     search_test.cpp
+    connection_bound_test.cpp
+    moves_test.cpp
     layout_test.cpp
     plan_svg_test.cpp
     troupe_test.cpp

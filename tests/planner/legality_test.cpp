@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/field.h"
@@ -236,4 +237,135 @@ TEST(Legality, MessagesNameTheConditionAndTheNumbers) {
   EXPECT_NE(text.find("L4"), std::string::npos) << text;
   EXPECT_NE(text.find("1.200"), std::string::npos) << text;
   EXPECT_NE(text.find("max_spread 1"), std::string::npos) << text;
+}
+
+// L1 with plates that hold both feet: one dancer may share a plate of at least
+// shared_plate_radius (its spread and left-right tests waived), never the two dancers.
+TEST(Legality, L1OneDancerSharesOnlyABigPlateAndNeverWithTheOther) {
+  Stance s;
+  s.q = {{0, 1, 2, 2}};  // tail dancer's feet together on pile 2 (radius 0.1)
+  for (double radius : {0.179, 0.18, 0.19}) {
+    s.piles[2].radius = radius;
+    EXPECT_EQ(s.legal(), radius >= s.limits.shared_plate_radius) << radius;
+    EXPECT_EQ(fails(s, lp::Condition::kDistinct), radius < s.limits.shared_plate_radius);
+    EXPECT_FALSE(fails(s, lp::Condition::kFeet)) << "no spread on one plate";
+    EXPECT_FALSE(fails(s, lp::Condition::kUncrossed));
+  }
+  s.piles[2].radius = 0.3;
+  s.q = {{2, 1, 2, 3}};  // head-left on the tail dancer's plate: never, whatever its size
+  EXPECT_FALSE(s.legal());
+  EXPECT_TRUE(fails(s, lp::Condition::kDistinct));
+  // Both dancers each on one plate: L2, L5 and L7 use the plate centres.
+  s.piles[0].radius = 0.3;
+  s.q = {{0, 0, 2, 2}};
+  EXPECT_TRUE(s.legal());
+  s.limits.shared_plate_radius = 0.5;
+  EXPECT_FALSE(s.legal());
+  // A dancer on one plate costs no spread in the posture.
+  s.limits.shared_plate_radius = 0.18;
+  const lp::Configuration apart{{0, 1, 2, 3}}, together{{0, 1, 2, 2}};
+  EXPECT_LT(lp::posture_cost(s.piles, s.limits, together),
+            lp::posture_cost(s.piles, s.limits, apart) + 1e-12);
+}
+
+// L7: the separation against the grip table's interval for the plates' dz, on both sides of
+// its maximum, level and with the head dancer higher; nothing when the grip is off.
+TEST(Legality, L7GripHoldsWithinTheTablesReach) {
+  Stance s;
+  s.limits.grip = lp::GripReach(lp::Troupe{});
+  for (double up : {0.0, 0.4, -0.3}) {
+    const double reach = s.limits.grip.max_separation(up);
+    ASSERT_GT(reach, s.limits.min_separation);
+    ASSERT_LT(reach, s.limits.max_separation);
+    for (double x : {reach - 0.002, reach + 0.002}) {
+      s.piles[0] = {x, 0.25, 1.5 + up, 0.1};
+      s.piles[1] = {x, -0.25, 1.5 + up, 0.1};
+      const bool inside = x <= reach;
+      EXPECT_EQ(fails(s, lp::Condition::kGrip), !inside) << "dz " << up << " separation " << x;
+      EXPECT_EQ(s.legal(), inside);
+      lp::Limits off = s.limits;
+      off.grip = {};
+      EXPECT_TRUE(lp::is_legal(s.piles, off, s.q));
+    }
+  }
+  // Where no separation holds (a head dancer 1.2 m higher), the message says so.
+  s.piles[0] = {1.0, 0.25, 2.7, 0.1};
+  s.piles[1] = {1.0, -0.25, 2.7, 0.1};
+  s.limits.max_height_gap = 2.0;
+  const std::string text = lp::describe(lp::check_configuration(s.piles, s.limits, s.q));
+  EXPECT_NE(text.find("L7 (grip)"), std::string::npos) << text;
+  EXPECT_NE(text.find("at no separation"), std::string::npos) << text;
+}
+
+// L3 for jumps: each foot within max_jump, max_jump_up and max_jump_down of its take-off
+// plate; jumps off makes any two-foot move illegal; a move of one foot of each dancer, or
+// three feet, is no move.
+TEST(Legality, L3JumpLimitsPerFoot) {
+  lp::Limits limits;
+  lp::Piles piles{{1.0, 0.25, 1.5, 0.19},  {1.0, -0.25, 1.5, 0.19}, {0.0, 0.25, 1.5, 0.19},
+                  {0.0, -0.25, 1.5, 0.19}, {0.0, 0.0, 1.5, 0.19},   {0.0, 0.0, 1.5, 0.19}};
+  const lp::Configuration from{{0, 1, 2, 3}}, to{{4, 5, 2, 3}};
+  auto step_fails = [&] {
+    for (const auto& v : lp::check_transition(piles, limits, from, to))
+      if (v.condition == lp::Condition::kStep) return true;
+    return false;
+  };
+  limits.max_separation = 3.0;
+  for (double reach : {1.899, 1.901}) {  // the head dancer's jump ahead, both feet
+    piles[4] = {1.0 + reach, 0.25, 1.5, 0.19};
+    piles[5] = {1.0 + reach, -0.25, 1.5, 0.19};
+    EXPECT_EQ(step_fails(), reach > limits.max_jump) << reach;
+    lp::Field field(piles, limits);
+    auto jumps = field.jumps_from(0);
+    EXPECT_EQ(std::count(jumps.begin(), jumps.end(), 4) == 1, reach <= limits.max_jump);
+  }
+  limits.max_height_gap = 2.0;
+  for (double dz : {0.599, 0.601, -1.199, -1.201}) {
+    piles[4] = {1.5, 0.25, 1.5 + dz, 0.19};
+    piles[5] = {1.5, -0.25, 1.5, 0.19};
+    const bool ok = dz <= limits.max_jump_up && -dz <= limits.max_jump_down;
+    EXPECT_EQ(step_fails(), !ok) << dz;
+  }
+  piles[4] = {1.5, 0.25, 1.5, 0.19};
+  EXPECT_FALSE(step_fails());
+  limits.max_jump = 0.0;
+  EXPECT_TRUE(step_fails()) << "jumps off";
+  limits.max_jump = 1.9;
+  for (const lp::Configuration& none :
+       {lp::Configuration{{4, 1, 5, 3}}, lp::Configuration{{4, 5, 2, 0}}}) {
+    const std::string text = lp::describe(lp::check_transition(piles, limits, from, none));
+    EXPECT_NE(text.find("L3 (one move within reach): "), std::string::npos) << text;
+    EXPECT_NE(text.find("a move is one leg, both feet of one dancer, or all four feet"),
+              std::string::npos)
+        << text;
+  }
+}
+
+// The lion's jump in flight: the dancers swapping ends passes the tail dancer through the head
+// dancer at mid-flight (L2); a jump 1.2 m ahead with the tail dancer on the plates the head
+// dancer left holds the belt throughout when the tail dancer leaves a moment after (lag 0),
+// not when it waits for the head dancer to land (lag 1: 2.4 m apart).
+TEST(Legality, LionJumpFlightKeepsTheTailBehindAndTheGrip) {
+  lp::Limits limits;
+  limits.grip = lp::GripReach(lp::Troupe{});
+  lp::Piles piles;
+  for (double x : {0.0, 1.2, 2.4})
+    piles.push_back({x, 0.0, 1.5, 0.19});
+  const lp::Configuration q{{1, 1, 0, 0}}, ahead{{2, 2, 1, 1}}, swapped{{0, 0, 1, 1}};
+  ASSERT_TRUE(lp::is_legal(piles, limits, q));
+  ASSERT_TRUE(lp::is_legal(piles, limits, ahead));
+  EXPECT_TRUE(lp::flight_is_legal(piles, limits, q, ahead));
+  EXPECT_TRUE(lp::check_transition(piles, limits, q, ahead).empty());
+  EXPECT_FALSE(lp::flight_is_legal(piles, limits, q, swapped));
+  const auto swap = lp::check_flight(piles, limits, q, swapped);
+  ASSERT_FALSE(swap.empty());
+  EXPECT_EQ(swap.front().condition, lp::Condition::kTailBehind);
+  EXPECT_NE(swap.front().detail.find("mid-flight"), std::string::npos);
+
+  limits.lion_jump_lag = 1.0;
+  EXPECT_FALSE(lp::flight_is_legal(piles, limits, q, ahead));
+  const std::string text = lp::describe(lp::check_transition(piles, limits, q, ahead));
+  EXPECT_NE(text.find("as the head dancer lands"), std::string::npos) << text;
+  EXPECT_NE(text.find("L7"), std::string::npos) << text;
+  EXPECT_NE(text.find("L5"), std::string::npos) << text;
 }
