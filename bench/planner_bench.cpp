@@ -1,11 +1,10 @@
-// Median time per plan and nodes expanded, for each algorithm, on random fields of 60 (the
-// paper's size), 500, 2,000 and 10,000 piles crossed from one end to the other; and the default
-// algorithm with the connection term on, as shot files plan (`connected`, up to 2,000 piles);
-// and the connection bound on the same fields (`connection_bound`, which `liondance plan` runs
-// after every plan); and generating such a field, checked solvable and crossable connected
-// (`generate_layout`, seed 1, as `liondance piles` does).
+// Time per plan, nodes expanded and moves, for each algorithm: on a 21-pole competition set and
+// random fields of 60 (the paper's size), 2,000, 2,449 and 10,000 piles crossed from one end to
+// the other, with shot limits (the grip on, jumps on; `plan`); the same fields in the paper's
+// model (no grip, no jumps, no shared plates; `paper`); the connection bound (`liondance plan`
+// runs it after every plan); and generating such a field (`generate_layout`, seed 1).
 //
-//   build/bin/planner_bench --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
+//   build/bin/planner_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +13,7 @@
 
 #include "planner/connection_bound.h"
 #include "planner/layout.h"
+#include "planner/move.h"
 #include "planner/search.h"
 #include "shot/shot.h"
 
@@ -21,34 +21,49 @@ namespace lp = liondance::planner;
 
 namespace {
 
+// The paper's model: single steps, four distinct plates, no grip.
+lp::Limits paper_limits() {
+  lp::Limits l;
+  l.max_jump = 0.0;
+  l.shared_plate_radius = 1e9;
+  return l;
+}
+
 struct Case {
-  lp::Layout layout;
-  std::unique_ptr<lp::Planner> planner;
-  std::unique_ptr<lp::Planner> connected;  // with a shot file's costs
+  lp::Layout layout;  // generated for shot limits
+  std::unique_ptr<lp::Planner> shot;
+  lp::Layout paper_layout;  // generated for the paper's model, planned with the library's costs
+  std::unique_ptr<lp::Planner> paper;
 };
 
-// Fields are generated once per size and shared by the algorithms, so they plan the same task.
+// Fields are generated once per size and shared by the algorithms, so they plan the same task;
+// 21 is the competition set, the other sizes random fields.
 Case& field(int piles) {
   static std::map<int, Case> cases;
   auto it = cases.find(piles);
   if (it == cases.end()) {
+    const lp::Limits shot = liondance::shot::shot_limits();
+    const lp::LayoutOptions options = piles == 21
+                                          ? lp::LayoutOptions{lp::LayoutKind::kCompetition, 21, 1}
+                                          : lp::LayoutOptions{lp::LayoutKind::kRandom, piles, 1};
     Case c;
-    c.layout = lp::generate_layout({lp::LayoutKind::kRandom, piles, 1});
-    c.planner = std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{});
-    c.connected =
-        std::make_unique<lp::Planner>(c.layout.piles, lp::Limits{}, liondance::shot::shot_costs());
+    c.layout = lp::generate_layout(options, shot);
+    c.shot = std::make_unique<lp::Planner>(c.layout.piles, shot, liondance::shot::shot_costs());
+    c.paper_layout = lp::generate_layout(options, paper_limits());
+    c.paper = std::make_unique<lp::Planner>(c.paper_layout.piles, paper_limits());
     it = cases.emplace(piles, std::move(c)).first;
   }
   return it->second;
 }
 
-void plan(benchmark::State& state, lp::Algorithm algorithm, bool connected = false) {
+void plan(benchmark::State& state, lp::Algorithm algorithm, bool paper = false) {
   Case& c = field(int(state.range(0)));
-  lp::Planner& planner = connected ? *c.connected : *c.planner;
+  lp::Planner& planner = paper ? *c.paper : *c.shot;
+  const lp::Layout& layout = paper ? c.paper_layout : c.layout;
   lp::SearchOptions options{algorithm};
   lp::Plan result;
   for (auto _ : state) {
-    result = planner.plan(c.layout.start, c.layout.goal, options);
+    result = planner.plan(layout.start, layout.goal, options);
     // Not DoNotOptimize(result.cost): benchmark 1.7's "+r" asm constraint can put a double in a
     // general register and hand back garbage under GCC 12.
     benchmark::ClobberMemory();
@@ -57,8 +72,13 @@ void plan(benchmark::State& state, lp::Algorithm algorithm, bool connected = fal
     state.SkipWithError(result.reason.c_str());
     return;
   }
+  int jumps = 0;
+  for (const lp::Move& m : lp::moves_of(layout.piles, result.configurations))
+    jumps += m.kind == lp::MoveKind::kJump || m.kind == lp::MoveKind::kLionJump;
   state.counters["expanded"] = double(result.expanded);
-  state.counters["steps"] = double(result.configurations.size() - 1);
+  state.counters["generated"] = double(result.generated);
+  state.counters["moves"] = double(result.configurations.size() - 1);
+  state.counters["jumps"] = double(jumps);
   state.counters["cost"] = result.cost;
 }
 
@@ -66,7 +86,7 @@ void bound(benchmark::State& state) {
   Case& c = field(int(state.range(0)));
   lp::ConnectionBound result;
   for (auto _ : state) {
-    result = lp::connection_bound(c.planner->field(), c.layout.start, c.layout.goal);
+    result = lp::connection_bound(c.shot->field(), c.layout.start, c.layout.goal);
     benchmark::ClobberMemory();
   }
   if (result.status != lp::PlanStatus::kFound) {
@@ -79,38 +99,39 @@ void bound(benchmark::State& state) {
 
 void generate(benchmark::State& state) {
   const lp::LayoutOptions options{lp::LayoutKind::kRandom, int(state.range(0)), 1};
+  const lp::Limits shot = liondance::shot::shot_limits();
   std::size_t piles = 0;
   for (auto _ : state) {
-    piles = lp::generate_layout(options).piles.size();
+    piles = lp::generate_layout(options, shot).piles.size();
     benchmark::ClobberMemory();
   }
   state.counters["piles"] = double(piles);
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
-  for (int n : {60, 500, 2000, 10000})
+  for (int n : {21, 60, 2000, 2449, 10000})
     b->Arg(n);
   b->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(plan, bfp, lp::Algorithm::kBestFirst)->Apply(sizes);
 BENCHMARK_CAPTURE(plan, weighted, lp::Algorithm::kWeightedAStar)->Apply(sizes);
-BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)->Apply(sizes);
-BENCHMARK_CAPTURE(plan, connected, lp::Algorithm::kWeightedAStar, true)
+BENCHMARK_CAPTURE(plan, bfp, lp::Algorithm::kBestFirst)->Apply(sizes);
+// A* proves optimality at many times the cost: the small fields, and 2,000 piles once.
+BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)
+    ->Arg(21)
     ->Arg(60)
-    ->Arg(500)
-    ->Arg(2000)
     ->Unit(benchmark::kMicrosecond);
-
-BENCHMARK(bound)
-    ->Name("connection_bound")
-    ->Arg(60)
-    ->Arg(500)
+BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)
     ->Arg(2000)
-    ->Unit(benchmark::kMicrosecond);
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(plan, paper_weighted, lp::Algorithm::kWeightedAStar, true)->Apply(sizes);
+BENCHMARK_CAPTURE(plan, paper_bfp, lp::Algorithm::kBestFirst, true)->Apply(sizes);
 
-BENCHMARK(generate)->Name("generate_layout")->Apply(sizes);
+BENCHMARK(bound)->Name("connection_bound")->Arg(21)->Arg(60)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK(generate)->Name("generate_layout")->Arg(60)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
