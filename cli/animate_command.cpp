@@ -150,15 +150,43 @@ std::array<float, 3> display_colour(const cast::Character& c, const std::string&
   return {0.8f, 0.8f, 0.8f};
 }
 
-void write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::Performance& perf,
-                 const cast::Cast& cast) {
+// The middle of the first moment both feet of a dancer are off their plates (a jump in the
+// air), sampled every 10 ms; negative when no dancer ever leaves both plates.
+double first_flight(const anim::Performance& perf) {
+  double begin = -1.0;
+  for (double t = 0.0; t <= perf.duration(); t += 0.01) {
+    bool airborne = false;
+    for (int dancer = 0; dancer < 2; ++dancer)
+      airborne = airborne ||
+                 (!perf.foot_at(2 * dancer, t).planted && !perf.foot_at(2 * dancer + 1, t).planted);
+    if (airborne && begin < 0.0) begin = t;
+    if (!airborne && begin >= 0.0) return 0.5 * (begin + t - 0.01);
+  }
+  return begin;
+}
+
+// Returns the time of the frame shown in the air, negative when none is.
+double write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::Performance& perf,
+                   const cast::Cast& cast) {
   const int n = std::max(1, args.sheet_frames);
+  std::vector<double> times;
+  for (int i = 0; i < n; ++i)
+    times.push_back(n == 1 ? 0.0 : perf.duration() * i / (n - 1));
+  // A plan with jumps shows one in the air: the frame nearest it moves there.
+  const double flight = first_flight(perf);
+  std::size_t in_air = times.size();
+  if (flight >= 0.0 && n > 2) {
+    in_air = 1;
+    for (std::size_t i = 1; i + 1 < times.size(); ++i)
+      if (std::abs(times[i] - flight) < std::abs(times[in_air] - flight)) in_air = i;
+    times[in_air] = flight;
+  }
   std::vector<SheetFrame> frames;
   const SheetMesh piles = pile_mesh(perf.piles());
-  for (int i = 0; i < n; ++i) {
-    const double t = n == 1 ? 0.0 : perf.duration() * i / (n - 1);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
     SheetFrame f;
-    f.label = fmt::format("t {:.2f} s", t);
+    f.label = fmt::format("t {:.2f} s{}", t, i == in_air ? " (in the air)" : "");
     f.meshes.push_back(piles);
     const cast::LionRig rig = cast::lion_rig(perf.pose_at(t));
     for (const cast::CastMember& member : cast.members())
@@ -177,6 +205,7 @@ void write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::Pe
                               std::filesystem::path(shot.file).filename().string(), perf.steps(),
                               perf.duration());
   write_contact_sheet(args.contact_sheet, frames, options);
+  return in_air < times.size() ? times[in_air] : -1.0;
 }
 
 int run_animate(const AnimateArgs& args) {
@@ -232,7 +261,8 @@ int run_animate(const AnimateArgs& args) {
   }
 
   if (!args.glb.empty()) cast::export_shot_glb(*performance, *cast, args.glb, export_options);
-  if (!args.contact_sheet.empty()) write_sheet(args, shot, *performance, *cast);
+  const double in_air =
+      args.contact_sheet.empty() ? -1.0 : write_sheet(args, shot, *performance, *cast);
 
   if (args.report || args.json) {
     anim::QualityOptions q;
@@ -249,7 +279,10 @@ int run_animate(const AnimateArgs& args) {
                              performance->steps(), performance->duration(),
                              performance->frame_count(fps), fps);
     if (!args.glb.empty()) std::cout << ", glTF " << args.glb;
-    if (!args.contact_sheet.empty()) std::cout << ", contact sheet " << args.contact_sheet;
+    if (!args.contact_sheet.empty()) {
+      std::cout << ", contact sheet " << args.contact_sheet;
+      if (in_air >= 0.0) std::cout << fmt::format(" (a jump in the air at t {:.2f} s)", in_air);
+    }
     std::cout << "\n";
   }
   return kExitOk;

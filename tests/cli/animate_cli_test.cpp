@@ -60,6 +60,41 @@ TEST(CliAnimate, WritesGlbReportAndContactSheet) {
   EXPECT_TRUE(contains(r.out, "planted foot slide")) << r.out;
 }
 
+// What issue 25 asks a competition set at real spacing to show: the lion crosses it with
+// jumps, the performance holds together (hands on the belt, no IK failure, planted feet still,
+// no foot in a pile), and the contact sheet shows a jump in the air.
+TEST(CliAnimate, ACompetitionSetAtRealSpacingIsCrossedWithJumpsHeldTogether) {
+  TempDir dir;
+  Result r =
+      run(dir.path(), {"piles", "--layout", "competition", "--spacing", "real", "-o", "real.json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  r = run(dir.path(), {"plan", "real.json", "--json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json plan = nlohmann::json::parse(r.out);
+  int jumps = 0;
+  for (const nlohmann::json& m : plan.at("moves")) {
+    const std::string kind = m.at("kind");
+    EXPECT_TRUE(kind == "step" || kind == "jump" || kind == "lion_jump" || kind == "pivot") << kind;
+    jumps += kind == "jump" || kind == "lion_jump";
+  }
+  EXPECT_GT(jumps, 0) << r.out;
+
+  r = run(dir.path(), {"animate", "real.json", "--json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const nlohmann::json q = nlohmann::json::parse(r.out).at("quality");
+  EXPECT_EQ(q.at("ik_failures").get<int>(), 0) << q.dump();
+  EXPECT_EQ(q.at("limit_violations").get<int>(), 0) << q.dump();
+  EXPECT_EQ(q.at("grip_off_fraction").get<double>(), 0.0) << q.dump();
+  EXPECT_LE(q.at("planted_slide_mm").get<double>(), 1.0) << q.dump();
+  EXPECT_LE(q.at("penetration_mm").get<double>(), 1.0) << q.dump();
+
+  r = run(dir.path(),
+          {"animate", "real.json", "--contact-sheet", "sheet.png", "--sheet-frames", "5"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "(a jump in the air at t ")) << r.out;
+  EXPECT_EQ(read_file(dir / "sheet.png").substr(1, 3), "PNG");
+}
+
 TEST(CliAnimate, BadFieldsExit2WithFilePointerAndLine) {
   TempDir dir;
   struct Case {
