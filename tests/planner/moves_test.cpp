@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -186,6 +187,57 @@ TEST(Moves, LandingPairsMatchBruteForce) {
   }
   EXPECT_GT(pairs, 1000);
   EXPECT_GT(shared, 50);
+}
+
+// for_each_move (what the connection bound and the avoid lists walk) yields exactly the moves
+// the rules allow, each once, named by its kind; steps only when asked.
+TEST(Moves, ForEachMoveYieldsExactlyTheLegalMoves) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::size_t moves = 0, lion = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    lp::Limits limits;
+    if (trial % 2) {
+      limits.min_separation = 0.6;
+      limits.grip = lp::GripReach(lp::Troupe{});
+    }
+    lp::Piles piles;
+    while (piles.size() < 9) {
+      lp::Pile p{2.8 * u(rng), 1.4 * u(rng), 1.0 + 0.8 * u(rng), trial % 3 ? 0.19 : 0.15};
+      bool clear = true;
+      for (const lp::Pile& o : piles)
+        clear = clear && std::hypot(o.x - p.x, o.y - p.y) >= 0.4;
+      if (clear) piles.push_back(p);
+    }
+    const std::vector<rules::P> p = rules::points(piles);
+    const std::vector<rules::Q> legal = rules::all_legal(p, limits);
+    const lp::Field field(piles, limits);
+    for (const rules::Q& q : legal) {
+      for (bool jumps : {true, false}) {
+        std::vector<std::pair<rules::Q, lp::MoveKind>> got, expected;
+        lp::for_each_move(
+            field,
+            {{lp::PileIndex(q[0]), lp::PileIndex(q[1]), lp::PileIndex(q[2]), lp::PileIndex(q[3])}},
+            jumps, [&](const lp::Configuration& next, lp::MoveKind kind) {
+              got.push_back({{int(next[0]), int(next[1]), int(next[2]), int(next[3])}, kind});
+            });
+        for (const rules::Q& next : legal)
+          if (rules::move_ok(p, limits, q, next, jumps)) {
+            const rules::Kind k = rules::kind_of(q, next);
+            expected.push_back({next, k == rules::Kind::kStep   ? lp::MoveKind::kStep
+                                      : k == rules::Kind::kJump ? lp::MoveKind::kJump
+                                                                : lp::MoveKind::kLionJump});
+            lion += k == rules::Kind::kLion;
+          }
+        std::sort(got.begin(), got.end());
+        std::sort(expected.begin(), expected.end());
+        EXPECT_EQ(got, expected);
+        moves += expected.size();
+      }
+    }
+  }
+  EXPECT_GT(moves, 2000u);
+  EXPECT_GT(lion, 200u);
 }
 
 namespace {
