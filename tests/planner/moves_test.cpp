@@ -327,7 +327,8 @@ lp::Limits shot_like() {
 }  // namespace
 
 // On every generated layout (four kinds, seeds 1-6) the default search's plan takes at most
-// 1.25 times the fewest moves: by design (moves_bound), checked against breadth-first search.
+// 1.25 times the fewest moves: by design (moves_bound), checked against breadth-first search;
+// and it costs at most the weight times A*'s.
 TEST(Moves, PlansCrossEveryGeneratedLayoutWithinAQuarterOfTheFewestMoves) {
   const lp::Limits limits = shot_like();
   const lp::SearchOptions defaults;
@@ -339,8 +340,13 @@ TEST(Moves, PlansCrossEveryGeneratedLayoutWithinAQuarterOfTheFewestMoves) {
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
       SCOPED_TRACE(std::string(lp::layout_name(kind)) + " seed " + std::to_string(seed));
       const lp::Layout layout = lp::generate_layout({kind, 0, seed}, limits);
-      const lp::Plan plan = lp::Planner(layout.piles, limits).plan(layout.start, layout.goal);
+      lp::Planner planner(layout.piles, limits);
+      const lp::Plan plan = planner.plan(layout.start, layout.goal);
       ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
+      const lp::Plan optimal = planner.plan(layout.start, layout.goal, {lp::Algorithm::kAStar});
+      ASSERT_EQ(optimal.status, lp::PlanStatus::kFound) << optimal.reason;
+      EXPECT_LE(plan.cost, defaults.weight * optimal.cost + 1e-9);
+      EXPECT_GE(plan.cost, optimal.cost - 1e-9);
       const int moves = int(plan.configurations.size()) - 1;
       const int fewest = fewest_moves(layout.piles, limits, layout.start, layout.goal);
       ASSERT_GT(fewest, 0);
