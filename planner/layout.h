@@ -18,6 +18,14 @@ enum class LayoutKind { kCompetition, kGrid, kQuincunx, kRandom };
 const char* layout_name(LayoutKind k);  // "competition", "grid", "quincunx", "random"
 std::optional<LayoutKind> layout_from_name(const std::string& name);
 
+// How far apart a competition set's poles stand. kClose: 0.56-0.75 m, crossed in single steps
+// (the paper's model); kReal: 1.2-1.8 m as at competitions, a dancer's two feet on one plate,
+// crossed with jumps (Limits::max_jump). The other kinds have close spacing only.
+enum class LayoutSpacing { kClose, kReal };
+
+const char* spacing_name(LayoutSpacing s);  // "close", "real"
+std::optional<LayoutSpacing> spacing_from_name(const std::string& name);
+
 // What a kind generates (planner/layout.cpp documents the geometry): its default and allowed
 // counts and the range of its plate heights (poles raised by --tall excepted).
 struct LayoutSpec {
@@ -27,13 +35,14 @@ struct LayoutSpec {
   double min_height;
   double max_height;
 };
-LayoutSpec layout_spec(LayoutKind k);
+LayoutSpec layout_spec(LayoutKind k, LayoutSpacing spacing = LayoutSpacing::kClose);
 
 struct LayoutOptions {
   LayoutKind kind = LayoutKind::kCompetition;
   int count = 0;           // number of piles; 0 takes the layout's default (competition: 21)
   std::uint64_t seed = 1;  // same seed, same layout, on every machine
   int tall = 0;            // poles on the way raised into obstacles (the paper's Figure 8)
+  LayoutSpacing spacing = LayoutSpacing::kClose;  // kReal: competition only
 };
 
 struct Layout {
@@ -44,8 +53,9 @@ struct Layout {
 };
 
 // Throws std::invalid_argument for impossible options (e.g. a count too small for the
-// layout) and std::runtime_error if no solvable layout was found for this seed.
-// The same options and limits give bitwise the same layout on every machine.
+// layout, real spacing for a kind other than competition) and std::runtime_error if no solvable
+// layout was found for this seed. The same options and limits give bitwise the same layout on every
+// machine.
 Layout generate_layout(const LayoutOptions& options, const Limits& limits = {});
 
 }  // namespace liondance::planner

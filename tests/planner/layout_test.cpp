@@ -1,6 +1,7 @@
 // Generated layouts: solvable, crossable without the dancers letting go, legal at both ends, within
 // the ranges docs/layouts.md gives, deterministic, and --tall raises real obstacles that the plan
-// then walks around.
+// then walks around. Competition sets at real spacing: poles 1.2-1.8 m apart, a dancer's feet on
+// one plate, crossed with jumps.
 
 #include "planner/layout.h"
 
@@ -16,6 +17,7 @@
 #include "planner/connection_bound.h"
 #include "planner/field.h"
 #include "planner/legality.h"
+#include "planner/move.h"
 #include "planner/search.h"
 
 namespace lp = liondance::planner;
@@ -33,13 +35,36 @@ double nearest_neighbour(const lp::Piles& piles, std::size_t i) {
   return best;
 }
 
-// Some legal path keeps the tail dancer's reach of the head dancer's waist within 1.5 m
+// Some legal path of steps keeps the tail dancer's reach of the head dancer's waist within 1.5 m
 // (docs/layouts.md, Always solvable).
 void expect_crossable_connected(const lp::Layout& layout) {
-  const lp::Field field(layout.piles, lp::Limits{});
+  lp::Limits steps;
+  steps.max_jump = 0.0;
+  const lp::Field field(layout.piles, steps);
   const lp::ConnectionBound bound = lp::connection_bound(field, layout.start, layout.goal);
   ASSERT_EQ(bound.status, lp::PlanStatus::kFound);
   EXPECT_LE(bound.reach, 1.5);
+}
+
+lp::Vec2 stance_centre(const lp::Piles& piles, const lp::Configuration& q) {
+  lp::Vec2 sum;
+  for (int k = 0; k < 4; ++k)
+    sum = sum + piles[q[k]].ground();
+  return 0.25 * sum;
+}
+
+// "Meaningful": the lion crosses the middle of the set (along x), from a start before it to a
+// goal beyond it, in more than one move; it does not shuffle in place.
+void expect_crosses_the_set(const lp::Layout& layout, const lp::Plan& plan) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const lp::Pile& p : layout.piles) {
+    lo = std::min(lo, p.x);
+    hi = std::max(hi, p.x);
+  }
+  const double middle = 0.5 * (lo + hi);
+  EXPECT_LT(stance_centre(layout.piles, layout.start).x, middle);
+  EXPECT_GT(stance_centre(layout.piles, layout.goal).x, middle);
+  EXPECT_GE(plan.configurations.size(), 3u);
 }
 
 TEST_P(EveryLayout, IsSolvableLegalAndWithinItsDocumentedRanges) {
@@ -69,8 +94,7 @@ TEST_P(EveryLayout, IsSolvableLegalAndWithinItsDocumentedRanges) {
 
   const lp::Plan plan = lp::Planner(layout.piles, limits).plan(layout.start, layout.goal);
   ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
-  // "Meaningful": the lion travels, it does not shuffle in place.
-  EXPECT_GE(plan.configurations.size(), 9u);
+  expect_crosses_the_set(layout, plan);
   for (std::size_t i = 0; i + 1 < plan.configurations.size(); ++i)
     EXPECT_TRUE(lp::check_transition(layout.piles, limits, plan.configurations[i],
                                      plan.configurations[i + 1])
@@ -93,6 +117,29 @@ TEST_P(EveryLayout, SameSeedGivesBitwiseTheSameField) {
       << "another seed gives another field";
 }
 
+// Raised poles stand higher than a foot climbs or jumps from any other pole within a jump's
+// reach, at most 3.5 m, and further than a step from each other (obstacles, not a wall).
+void expect_raised_out_of_reach(const lp::Layout& tall, const lp::Limits& limits) {
+  const double reach = std::max(limits.max_step, limits.max_jump);
+  const double climb = std::max(limits.max_step_up, limits.max_jump_up);
+  auto raised = [&](std::size_t i) {
+    return std::find(tall.raised.begin(), tall.raised.end(), i) != tall.raised.end();
+  };
+  for (lp::PileIndex r : tall.raised) {
+    const lp::Pile& p = tall.piles[r];
+    EXPECT_LE(p.height, 3.5);
+    for (std::size_t o = 0; o < tall.piles.size(); ++o) {
+      const double d = std::hypot(tall.piles[o].x - p.x, tall.piles[o].y - p.y);
+      if (o == r || d > reach) continue;
+      if (raised(o)) {
+        EXPECT_GT(d, limits.max_step) << "raised poles " << r << " and " << o;
+      } else {
+        EXPECT_GT(p.height, tall.piles[o].height + climb) << r << " beside " << o;
+      }
+    }
+  }
+}
+
 TEST_P(EveryLayout, TallPolesAreObstaclesThePlanWalksAround) {
   const auto [kind, seed] = GetParam();
   const lp::Limits limits;
@@ -104,9 +151,8 @@ TEST_P(EveryLayout, TallPolesAreObstaclesThePlanWalksAround) {
 
   const lp::Plan plan = lp::Planner(tall.piles, limits).plan(tall.start, tall.goal);
   ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
+  expect_raised_out_of_reach(tall, limits);
   for (lp::PileIndex r : tall.raised) {
-    EXPECT_GT(tall.piles[r].height, base.piles[r].height + limits.max_step_up);
-    EXPECT_LE(tall.piles[r].height, 3.5);
     for (const lp::Configuration& q : plan.configurations)
       for (int k = 0; k < 4; ++k)
         EXPECT_NE(q[k], r) << "no leg stands on raised pole " << r;
@@ -133,20 +179,23 @@ TEST(Layout, CountsOutsideTheRangeAreRefused) {
   EXPECT_THROW(lp::generate_layout({lp::LayoutKind::kGrid, 1, 1, -1}), std::invalid_argument);
 }
 
-// A field no path crosses within the grip's reach is drawn again; when every attempt is such a
-// field the error says so, with the least reach the last one forced (dancers made to stand at
-// least 1.1 m apart: quincunx seed 3's fields then force about 1.76 m).
+// A field no path of steps crosses within the grip's reach is drawn again; when every attempt is
+// such a field the error says so, with the least reach the last one forced (in the paper's model,
+// steps only and a foot to each pole, dancers made to stand at least 1.1 m apart: quincunx seed
+// 3's fields then force about 1.76 m).
 TEST(Layout, AFieldBeyondTheGripsReachIsRefusedSayingHowFar) {
   lp::Limits apart;
   apart.min_separation = 1.1;
+  apart.max_jump = 0.0;
+  apart.shared_plate_radius = 1.0;
   try {
     lp::generate_layout({lp::LayoutKind::kQuincunx, 0, 3, 0}, apart);
     FAIL() << "generated a field beyond reach";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     const std::string lead =
-        "layout quincunx seed 3: no solvable layout in 16 attempts; last: every path makes the "
-        "tail dancer reach more than 1.50 m for the head dancer's waist (at least ";
+        "layout quincunx seed 3: no solvable layout in 16 attempts; last: every path of steps "
+        "makes the tail dancer reach more than 1.50 m for the head dancer's waist (at least ";
     ASSERT_EQ(what.substr(0, lead.size()), lead) << what;
     // To the millimetre, so that a reach just over 1.50 m does not read "at least 1.50 m".
     const std::string rest = what.substr(lead.size());
@@ -180,6 +229,158 @@ TEST(Layout, NamesRoundTrip) {
                               lp::LayoutKind::kQuincunx, lp::LayoutKind::kRandom})
     EXPECT_EQ(lp::layout_from_name(lp::layout_name(kind)), kind);
   EXPECT_FALSE(lp::layout_from_name("spiral").has_value());
+}
+
+TEST(Layout, SpacingNamesRoundTripAndCloseIsTheDefault) {
+  for (lp::LayoutSpacing spacing : {lp::LayoutSpacing::kClose, lp::LayoutSpacing::kReal})
+    EXPECT_EQ(lp::spacing_from_name(lp::spacing_name(spacing)), spacing);
+  EXPECT_FALSE(lp::spacing_from_name("wide").has_value());
+  EXPECT_EQ(lp::LayoutOptions{}.spacing, lp::LayoutSpacing::kClose);
+}
+
+// Real spacing ------------------------------------------------------------------------------
+
+lp::LayoutOptions real_set(std::uint64_t seed, int count = 0, int tall = 0) {
+  lp::LayoutOptions options;
+  options.kind = lp::LayoutKind::kCompetition;
+  options.count = count;
+  options.seed = seed;
+  options.tall = tall;
+  options.spacing = lp::LayoutSpacing::kReal;
+  return options;
+}
+
+// The poles as real competition sets have them: 21, nearest neighbours 1.2-1.8 m apart, 0.8-3.0 m
+// high, 38 cm plates, with a tall pole (0.25 m above every pole within 1.6 m) on the way.
+void expect_real_geometry(const lp::Layout& layout, int count) {
+  const lp::LayoutSpec spec =
+      lp::layout_spec(lp::LayoutKind::kCompetition, lp::LayoutSpacing::kReal);
+  ASSERT_EQ(int(layout.piles.size()), count);
+  int tall_poles = 0;
+  for (std::size_t i = 0; i < layout.piles.size(); ++i) {
+    const lp::Pile& p = layout.piles[i];
+    EXPECT_GE(p.height, 0.8) << "pile " << i;
+    EXPECT_LE(p.height, 3.0) << "pile " << i;
+    EXPECT_EQ(p.radius, 0.19) << "pile " << i;
+    const double nn = nearest_neighbour(layout.piles, i);
+    EXPECT_GE(nn, 1.2) << "pile " << i;
+    EXPECT_LE(nn, 1.8) << "pile " << i;
+    double top = 0.0;
+    for (std::size_t j = 0; j < layout.piles.size(); ++j)
+      if (j != i && std::hypot(p.x - layout.piles[j].x, p.y - layout.piles[j].y) <= 1.6)
+        top = std::max(top, layout.piles[j].height);
+    tall_poles += p.height >= top + 0.25;
+  }
+  EXPECT_EQ(spec.min_height, 0.8);
+  EXPECT_EQ(spec.max_height, 3.0);
+  EXPECT_GE(tall_poles, 1) << "a tall pole on the way";
+}
+
+// Each dancer stands with both feet on one plate, the tail dancer on a plate behind the head
+// dancer's, legal under the default limits (shared plates: radius 0.19 >= 0.18).
+void expect_one_plate_each(const lp::Layout& layout, const lp::Configuration& q) {
+  const lp::Limits limits;
+  ASSERT_GE(layout.piles[q[0]].radius, limits.shared_plate_radius);
+  EXPECT_EQ(q[0], q[1]);
+  EXPECT_EQ(q[2], q[3]);
+  EXPECT_NE(q[0], q[2]);
+  EXPECT_TRUE(lp::is_legal(layout.piles, limits, q))
+      << lp::describe(lp::check_configuration(layout.piles, limits, q));
+  EXPECT_GT(layout.piles[q[0]].x, layout.piles[q[2]].x) << "facing along the lane (+x)";
+}
+
+class RealSpacing : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(RealSpacing, PolesStandAsAtCompetitions) {
+  const lp::Layout layout = lp::generate_layout(real_set(GetParam()));
+  expect_real_geometry(layout, 21);
+  EXPECT_TRUE(layout.raised.empty());
+}
+
+TEST_P(RealSpacing, EachDancerStandsOnOnePlateAtBothEnds) {
+  const lp::Layout layout = lp::generate_layout(real_set(GetParam()));
+  expect_one_plate_each(layout, layout.start);
+  expect_one_plate_each(layout, layout.goal);
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b)
+      EXPECT_NE(layout.start[a], layout.goal[b]) << "the goal shares no pile with the start";
+}
+
+// No step joins two poles 1.2 m or more apart: every move is a dancer's jump or the lion's jump.
+TEST_P(RealSpacing, IsCrossedWithJumps) {
+  const lp::Layout layout = lp::generate_layout(real_set(GetParam()));
+  const lp::Limits limits;
+  const lp::Plan plan = lp::Planner(layout.piles, limits).plan(layout.start, layout.goal);
+  ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
+  expect_crosses_the_set(layout, plan);
+  int lion_jumps = 0;
+  for (std::size_t i = 0; i + 1 < plan.configurations.size(); ++i) {
+    const lp::Configuration& from = plan.configurations[i];
+    const lp::Configuration& to = plan.configurations[i + 1];
+    EXPECT_TRUE(lp::check_transition(layout.piles, limits, from, to).empty());
+    const std::optional<lp::MoveKind> kind = lp::transition_kind(from, to);
+    ASSERT_TRUE(kind.has_value());
+    EXPECT_NE(*kind, lp::MoveKind::kStep) << "move " << i;
+    lion_jumps += *kind == lp::MoveKind::kLionJump;
+  }
+  EXPECT_GE(lion_jumps, 1);
+  // Steps alone cannot cross it, so the set is one that needs the jumps.
+  lp::Limits steps;
+  steps.max_jump = 0.0;
+  EXPECT_EQ(lp::Planner(layout.piles, steps).plan(layout.start, layout.goal).status,
+            lp::PlanStatus::kNoPath);
+}
+
+TEST_P(RealSpacing, SameSeedGivesBitwiseTheSameField) {
+  const lp::Layout a = lp::generate_layout(real_set(GetParam()));
+  const lp::Layout b = lp::generate_layout(real_set(GetParam()));
+  ASSERT_EQ(a.piles.size(), b.piles.size());
+  EXPECT_EQ(0, std::memcmp(a.piles.data(), b.piles.data(), a.piles.size() * sizeof(lp::Pile)));
+  EXPECT_EQ(a.start, b.start);
+  EXPECT_EQ(a.goal, b.goal);
+  const lp::Layout other = lp::generate_layout(real_set(GetParam() + 100));
+  EXPECT_NE(0, std::memcmp(a.piles.data(), other.piles.data(), a.piles.size() * sizeof(lp::Pile)))
+      << "another seed gives another field";
+}
+
+TEST_P(RealSpacing, TallPolesAreObstaclesThePlanJumpsAround) {
+  const lp::Limits limits;
+  const lp::Layout base = lp::generate_layout(real_set(GetParam()));
+  const lp::Layout tall = lp::generate_layout(real_set(GetParam(), 0, 2));
+  ASSERT_EQ(tall.piles.size(), base.piles.size());
+  ASSERT_FALSE(tall.raised.empty()) << "a pole in a row of two or three can be raised";
+  EXPECT_LE(tall.raised.size(), 2u);
+  expect_raised_out_of_reach(tall, limits);
+  const lp::Plan plan = lp::Planner(tall.piles, limits).plan(tall.start, tall.goal);
+  ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
+  for (lp::PileIndex r : tall.raised)
+    for (const lp::Configuration& q : plan.configurations)
+      for (int k = 0; k < 4; ++k)
+        EXPECT_NE(q[k], r) << "no foot lands on raised pole " << r;
+}
+
+INSTANTIATE_TEST_SUITE_P(LayoutsReal, RealSpacing, ::testing::Values(1u, 2u, 3u, 4u, 5u, 6u),
+                         [](const ::testing::TestParamInfo<std::uint64_t>& seed) {
+                           return "seed" + std::to_string(seed.param);
+                         });
+
+TEST(LayoutRealSpacing, ExplicitCountsAreExactAndSolvable) {
+  for (int n : {12, 37, 40, 400}) {
+    const lp::Layout layout = lp::generate_layout(real_set(7, n));
+    expect_real_geometry(layout, n);
+    const lp::Plan plan = lp::Planner(layout.piles, {}).plan(layout.start, layout.goal);
+    EXPECT_EQ(plan.status, lp::PlanStatus::kFound) << n << " poles: " << plan.reason;
+  }
+}
+
+TEST(LayoutRealSpacing, IsForCompetitionSetsAndNeedsJumps) {
+  lp::LayoutOptions grid = real_set(1);
+  grid.kind = lp::LayoutKind::kGrid;
+  EXPECT_THROW(lp::generate_layout(grid), std::invalid_argument);
+  lp::Limits steps;
+  steps.max_jump = 0.0;
+  EXPECT_THROW(lp::generate_layout(real_set(1), steps), std::invalid_argument);
+  EXPECT_THROW(lp::generate_layout(real_set(1, 11)), std::invalid_argument);
 }
 
 }  // namespace
