@@ -24,6 +24,7 @@ namespace {
 
 struct PilesArgs {
   std::string layout = "competition";
+  std::string spacing = "close";
   std::string count = "0";
   std::string seed = "1";
   std::string tall = "0";
@@ -49,6 +50,10 @@ int run_piles(const PilesArgs& args) {
     return bad_input("unknown --layout '" + args.layout +
                      "' (use competition, grid, quincunx or random)");
   options.kind = *kind;
+  std::optional<planner::LayoutSpacing> spacing = planner::spacing_from_name(args.spacing);
+  if (!spacing) return bad_input("unknown --spacing '" + args.spacing + "' (use close or real)");
+  options.spacing = *spacing;
+  const bool real = options.spacing == planner::LayoutSpacing::kReal;
   std::optional<int> count = parse_int_count(args.count);
   if (!count) return bad_input("--count must be a whole number >= 0, got '" + args.count + "'");
   options.count = *count;
@@ -59,7 +64,10 @@ int run_piles(const PilesArgs& args) {
   if (!tall) return bad_input("--tall must be a whole number >= 0, got '" + args.tall + "'");
   options.tall = *tall;
 
-  const planner::Limits input_limits = shot::PlannerInput{}.limits;
+  planner::Limits input_limits = shot::PlannerInput{}.limits;
+  // No stance 1.2 m or more apart keeps the tail dancer's hands on the belt under the
+  // performers' grip (L7, planner/troupe.h): a real set is checked and written with it off.
+  if (real) input_limits.grip = planner::GripReach();
   planner::Layout layout;
   try {
     // Checked with the limits the written shot plans with: what it writes, it can cross.
@@ -72,12 +80,13 @@ int run_piles(const PilesArgs& args) {
   input.piles = layout.piles;
   input.start = layout.start;
   input.goal = layout.goal;
+  input.limits = input_limits;
   write_file_atomically(args.output, shot::planner_input_json(input));
   if (!args.svg.empty()) {
     // The field alone: the start and goal are drawn by `plan --svg`.
     planner::SvgOptions svg;
-    svg.title = fmt::format("{} layout, seed {}, {} piles", planner::layout_name(options.kind),
-                            options.seed, layout.piles.size());
+    svg.title = fmt::format("{} layout{}, seed {}, {} piles", planner::layout_name(options.kind),
+                            real ? " (real spacing)" : "", options.seed, layout.piles.size());
     svg.raised = layout.raised;
     write_file_atomically(args.svg, planner::plan_svg(layout.piles, {}, svg));
   }
@@ -91,9 +100,12 @@ int run_piles(const PilesArgs& args) {
   for (std::size_t i = 0; i < layout.raised.size(); ++i)
     raised += (i ? ", " : " (") + std::to_string(layout.raised[i]) +
               (i + 1 == layout.raised.size() ? ")" : "");
-  std::cout << fmt::format("{}: {} layout, {} piles, seed {}, {} raised poles{}\n", args.output,
-                           planner::layout_name(options.kind), layout.piles.size(), options.seed,
-                           layout.raised.size(), raised);
+  if (real)
+    std::cerr << "liondance piles: note: the grip (L7) is off in this file: at real spacing no "
+                 "stance keeps the tail dancer's hands on the head dancer's belt\n";
+  std::cout << fmt::format("{}: {} layout{}, {} piles, seed {}, {} raised poles{}\n", args.output,
+                           planner::layout_name(options.kind), real ? " (real spacing)" : "",
+                           layout.piles.size(), options.seed, layout.raised.size(), raised);
   return kExitOk;
 }
 
@@ -104,6 +116,10 @@ Runner add_piles_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "piles", "Generate a pole set with a reachable start and goal (a shot file)");
   sub->add_option("--layout", args->layout, "competition, grid, quincunx or random")
+      ->capture_default_str();
+  sub->add_option("--spacing", args->spacing,
+                  "close (poles about 0.5-0.75 m apart, a foot to each) or real (competition "
+                  "only: 1.2-1.8 m, a dancer's feet on one plate, crossed with jumps)")
       ->capture_default_str();
   sub->add_option("--count", args->count, "Number of piles (0: the layout's default)")
       ->type_name("INT")

@@ -18,15 +18,16 @@ enum class LayoutKind { kCompetition, kGrid, kQuincunx, kRandom };
 const char* layout_name(LayoutKind k);  // "competition", "grid", "quincunx", "random"
 std::optional<LayoutKind> layout_from_name(const std::string& name);
 
-// How far apart a competition set's poles stand. kClose: 0.56-0.75 m, crossed in single steps
-// (the paper's model); kReal: 1.2-1.8 m as at competitions, a dancer's two feet on one plate,
-// crossed with jumps (Limits::max_jump). The other kinds have close spacing only.
+// How far apart a competition set's poles stand. kClose: 0.56-0.75 m, a foot to each pole,
+// crossable in single steps (the paper's model); kReal: 1.2-1.8 m as at competitions, a
+// dancer's two feet on one plate, crossed only with jumps (Limits::max_jump). The other kinds
+// have close spacing only.
 enum class LayoutSpacing { kClose, kReal };
 
 const char* spacing_name(LayoutSpacing s);  // "close", "real"
 std::optional<LayoutSpacing> spacing_from_name(const std::string& name);
 
-// What a kind generates (planner/layout.cpp documents the geometry): its default and allowed
+// What a kind generates at a spacing (docs/layouts.md has the geometry): its default and allowed
 // counts and the range of its plate heights (poles raised by --tall excepted).
 struct LayoutSpec {
   int default_count;
@@ -52,10 +53,10 @@ struct Layout {
   std::vector<PileIndex> raised;  // the piles --tall made into obstacles
 };
 
-// Throws std::invalid_argument for impossible options (e.g. a count too small for the
-// layout, real spacing for a kind other than competition) and std::runtime_error if no solvable
-// layout was found for this seed. The same options and limits give bitwise the same layout on every
-// machine.
+// Throws std::invalid_argument for impossible options (a count outside the layout's range, real
+// spacing for a kind other than competition or with jumps off) and std::runtime_error if no
+// solvable layout was found for this seed. The same options and limits give bitwise the same
+// layout on every machine.
 Layout generate_layout(const LayoutOptions& options, const Limits& limits = {});
 
 }  // namespace liondance::planner

@@ -370,6 +370,46 @@ TEST(CliPiles, DefaultLayoutIsCompetition) {
   EXPECT_TRUE(fs::exists(dir / "c.json"));
 }
 
+// --spacing real: 21 poles at competition spacing, each dancer's feet on one plate at both ends,
+// and a plan made of jumps (no step reaches the next pole). The file plans with the grip off
+// (no stance that far apart keeps the hands on the belt under the performers' grip).
+TEST(CliPiles, RealSpacingIsCrossedWithJumps) {
+  TempDir dir;
+  Result r = run(dir.path(), {"piles", "--layout", "competition", "--spacing", "real", "--seed",
+                              "2", "-o", "r.json", "--svg", "r.svg"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "competition layout (real spacing), 21 piles, seed 2"))
+      << describe(r);
+  EXPECT_TRUE(contains(r.err, "grip (L7) is off")) << describe(r);
+  const json shot = json::parse(read_file(dir / "r.json"));
+  ASSERT_EQ(shot.at("piles").size(), 21u);
+  for (const json& p : shot.at("piles"))
+    EXPECT_EQ(p.at("radius"), 0.19);
+  for (const char* end : {"start", "goal"}) {
+    const json& q = shot.at("lion").at(end);
+    EXPECT_EQ(q.at(0), q.at(1)) << end;
+    EXPECT_EQ(q.at(2), q.at(3)) << end;
+  }
+  EXPECT_EQ(shot.at("lion").at("limits").at("grip"), false);
+  EXPECT_TRUE(contains(read_file(dir / "r.svg"), "real spacing"));
+
+  r = run(dir.path(), {"plan", "r.json", "--json"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  const json plan = json::parse(r.out);
+  EXPECT_EQ(plan.at("status"), "found");
+  int jumps = 0;
+  for (const json& m : plan.at("moves")) {
+    EXPECT_NE(m.at("kind"), "step") << r.out;
+    jumps += m.at("kind") == "jump" || m.at("kind") == "lion_jump";
+  }
+  EXPECT_GT(jumps, 0) << r.out;
+
+  Result again = run(dir.path(), {"piles", "--layout", "competition", "--spacing", "real", "--seed",
+                                  "2", "-o", "s.json"});
+  ASSERT_EQ(again.code, 0) << describe(again);
+  EXPECT_EQ(read_file(dir / "r.json"), read_file(dir / "s.json"));
+}
+
 TEST(CliPiles, BadOptionsExit2) {
   TempDir dir;
   Result r = run(dir.path(), {"piles", "--layout", "spiral", "-o", "x.json"});
@@ -377,6 +417,13 @@ TEST(CliPiles, BadOptionsExit2) {
   EXPECT_TRUE(contains(r.err, "spiral")) << describe(r);
   r = run(dir.path(), {"piles", "--count", "-3", "-o", "x.json"});
   EXPECT_EQ(r.code, 2) << describe(r);
+  r = run(dir.path(), {"piles", "--spacing", "wide", "-o", "x.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "wide")) << describe(r);
+  // Real spacing is for competition sets only.
+  r = run(dir.path(), {"piles", "--layout", "grid", "--spacing", "real", "-o", "x.json"});
+  EXPECT_EQ(r.code, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "real spacing")) << describe(r);
   r = run(dir.path(), {"piles", "--layout", "grid"});  // no -o
   EXPECT_EQ(r.code, 2) << describe(r);
   // A count too small for any layout: generate_layout's std::invalid_argument.
