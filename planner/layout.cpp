@@ -153,11 +153,13 @@ std::optional<Configuration> pick_stance(const Piles& piles, const Limits& limit
           Vec2 centre = 0.5 * (head + tail) - anchor;
           Vec2 facing = unit(head - tail);
           // Natural stances: facing along the lane, each dancer's feet side by side across it,
-          // the dancers within reach of each other.
-          double score = posture_cost(piles, limits, q) +
-                         std::max(0.0, connection_cost(piles, q) - kStanceReachFree) +
-                         4.0 * (1.0 - dot(facing, dir)) + askew(a, b, facing) +
-                         askew(c, e, facing) + std::sqrt(dot(centre, centre));
+          // the dancers within reach of each other. A real set's two end poles stand in line
+          // for the lion whatever their gap (which the reach term would count against them:
+          // every gap there is beyond the soft reach; the grip, when on, is L7's).
+          const double reach =
+              shared ? 0.0 : std::max(0.0, connection_cost(piles, q) - kStanceReachFree);
+          double score = posture_cost(piles, limits, q) + reach + 4.0 * (1.0 - dot(facing, dir)) +
+                         askew(a, b, facing) + askew(c, e, facing) + std::sqrt(dot(centre, centre));
           if (score < best_score) {
             best_score = score;
             best = q;

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "planner/connection_bound.h"
 #include "planner/field.h"
@@ -301,6 +302,16 @@ TEST_P(RealSpacing, EachDancerStandsOnOnePlateAtBothEnds) {
   const lp::Layout layout = lp::generate_layout(real_set(GetParam()));
   expect_one_plate_each(layout, layout.start);
   expect_one_plate_each(layout, layout.goal);
+  // At the very ends: the tail dancer on the first pole along x, the head dancer on the last.
+  auto by_x = [&](lp::PileIndex a, lp::PileIndex b) {
+    return layout.piles[a].x < layout.piles[b].x;
+  };
+  std::vector<lp::PileIndex> order(layout.piles.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = lp::PileIndex(i);
+  std::sort(order.begin(), order.end(), by_x);
+  EXPECT_EQ(layout.start[2], order.front());
+  EXPECT_EQ(layout.goal[0], order.back());
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 4; ++b)
       EXPECT_NE(layout.start[a], layout.goal[b]) << "the goal shares no pile with the start";
