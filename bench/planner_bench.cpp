@@ -1,4 +1,5 @@
-// Time per plan, nodes expanded and moves, for each algorithm: on a 21-pole competition set and
+// Time per plan, nodes expanded and moves, for each algorithm: on a 21-pole competition set (at
+// close spacing, and at real spacing as -21, the grip off there), and
 // random fields of 60 (the paper's size), 2,000, 2,449 and 10,000 piles crossed from one end to
 // the other, with shot limits (the grip on, jumps on; `plan`); the same fields in the paper's
 // model (no grip, no jumps, no shared plates; `paper`); the connection bound (`liondance plan`
@@ -36,21 +37,31 @@ struct Case {
   std::unique_ptr<lp::Planner> paper;
 };
 
+// The competition set at real spacing, poles 1.25-1.6 m apart: planned with shot limits but
+// the grip off, since the grip holds the belt only up to 1.24 m apart (docs/planner.md).
+constexpr int kReal = -21;
+
 // Fields are generated once per size and shared by the algorithms, so they plan the same task;
-// 21 is the competition set, the other sizes random fields.
+// 21 is the competition set (close spacing), kReal the same at real spacing, the other sizes
+// random fields.
 Case& field(int piles) {
   static std::map<int, Case> cases;
   auto it = cases.find(piles);
   if (it == cases.end()) {
-    const lp::Limits shot = liondance::shot::shot_limits();
-    const lp::LayoutOptions options = piles == 21
-                                          ? lp::LayoutOptions{lp::LayoutKind::kCompetition, 21, 1}
-                                          : lp::LayoutOptions{lp::LayoutKind::kRandom, piles, 1};
+    lp::Limits shot = liondance::shot::shot_limits();
+    lp::LayoutOptions options{lp::LayoutKind::kRandom, piles, 1};
+    if (piles == 21 || piles == kReal) options = {lp::LayoutKind::kCompetition, 21, 1};
+    if (piles == kReal) {
+      options.spacing = lp::LayoutSpacing::kReal;
+      shot.grip = {};
+    }
     Case c;
     c.layout = lp::generate_layout(options, shot);
     c.shot = std::make_unique<lp::Planner>(c.layout.piles, shot, liondance::shot::shot_costs());
-    c.paper_layout = lp::generate_layout(options, paper_limits());
-    c.paper = std::make_unique<lp::Planner>(c.paper_layout.piles, paper_limits());
+    if (piles != kReal) {  // the paper's model cannot cross a real set
+      c.paper_layout = lp::generate_layout(options, paper_limits());
+      c.paper = std::make_unique<lp::Planner>(c.paper_layout.piles, paper_limits());
+    }
     it = cases.emplace(piles, std::move(c)).first;
   }
   return it->second;
@@ -109,6 +120,13 @@ void generate(benchmark::State& state) {
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
+  for (int n : {kReal, 21, 60, 2000, 2449, 10000})
+    b->Arg(n);
+  b->Unit(benchmark::kMicrosecond);
+}
+
+// Steps alone cannot cross a real set: BFP and the paper's model plan the others.
+void close_sizes(benchmark::internal::Benchmark* b) {
   for (int n : {21, 60, 2000, 2449, 10000})
     b->Arg(n);
   b->Unit(benchmark::kMicrosecond);
@@ -117,9 +135,10 @@ void sizes(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK_CAPTURE(plan, weighted, lp::Algorithm::kWeightedAStar)->Apply(sizes);
-BENCHMARK_CAPTURE(plan, bfp, lp::Algorithm::kBestFirst)->Apply(sizes);
+BENCHMARK_CAPTURE(plan, bfp, lp::Algorithm::kBestFirst)->Apply(close_sizes);
 // A* proves optimality at many times the cost: the small fields, and 2,000 piles once.
 BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)
+    ->Arg(kReal)
     ->Arg(21)
     ->Arg(60)
     ->Unit(benchmark::kMicrosecond);
@@ -127,8 +146,8 @@ BENCHMARK_CAPTURE(plan, astar, lp::Algorithm::kAStar)
     ->Arg(2000)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(plan, paper_weighted, lp::Algorithm::kWeightedAStar, true)->Apply(sizes);
-BENCHMARK_CAPTURE(plan, paper_bfp, lp::Algorithm::kBestFirst, true)->Apply(sizes);
+BENCHMARK_CAPTURE(plan, paper_weighted, lp::Algorithm::kWeightedAStar, true)->Apply(close_sizes);
+BENCHMARK_CAPTURE(plan, paper_bfp, lp::Algorithm::kBestFirst, true)->Apply(close_sizes);
 
 BENCHMARK(bound)->Name("connection_bound")->Arg(21)->Arg(60)->Unit(benchmark::kMicrosecond);
 

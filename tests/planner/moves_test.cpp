@@ -362,3 +362,34 @@ TEST(Moves, PlansCrossEveryGeneratedLayoutWithinAQuarterOfTheFewestMoves) {
               total_moves, total_fewest, jumped);
   EXPECT_GT(jumped, layouts) << "generated layouts are crossed with jumps";
 }
+
+// Competition sets at real spacing (poles 1.25-1.6 m apart, each dancer on one plate): only
+// jumps cross them; the default plan takes the fewest moves and A* the optimal cost (brute
+// force). Shot limits but the grip, which holds the belt only up to 1.24 m apart.
+TEST(Moves, RealSpacingSetsAreCrossedWithJumpsInTheFewestMoves) {
+  lp::Limits limits = shot_like();
+  limits.grip = {};
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    lp::LayoutOptions options{lp::LayoutKind::kCompetition, 0, seed};
+    options.spacing = lp::LayoutSpacing::kReal;
+    const lp::Layout layout = lp::generate_layout(options, limits);
+    lp::Planner planner(layout.piles, limits);
+    const lp::Plan plan = planner.plan(layout.start, layout.goal);
+    ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
+    EXPECT_EQ(int(plan.configurations.size()) - 1,
+              fewest_moves(layout.piles, limits, layout.start, layout.goal));
+    for (const lp::Move& m : lp::moves_of(layout.piles, plan.configurations))
+      EXPECT_NE(m.kind, lp::MoveKind::kStep);
+    const std::vector<rules::P> p = rules::points(layout.piles);
+    const auto q = [](const lp::Configuration& c) {
+      return rules::Q{int(c[0]), int(c[1]), int(c[2]), int(c[3])};
+    };
+    const double optimum = rules::brute_force(p, limits, {}, rules::all_legal(p, limits),
+                                              q(layout.start), q(layout.goal));
+    EXPECT_NEAR(planner.plan(layout.start, layout.goal, {lp::Algorithm::kAStar}).cost, optimum,
+                1e-9);
+    EXPECT_EQ(planner.plan(layout.start, layout.goal, {lp::Algorithm::kBestFirst}).status,
+              lp::PlanStatus::kNoPath);
+  }
+}
