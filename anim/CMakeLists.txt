@@ -7,6 +7,8 @@ add_library(liondance_anim
   body.cpp
   performance.cpp
   timeline.cpp
+  trajectory.cpp
+  flight.cpp
   keys.cpp
   posture.cpp
   legs.cpp

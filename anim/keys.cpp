@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -56,6 +57,14 @@ constexpr double kRefineMargin = 0.3;  // seconds checked before landing and aft
 constexpr double kYawCandidates[] = {0.0,  5.0,  -5.0, 10.0, -10.0, 15.0, -15.0, 20.0,
                                      25.0, 30.0, 35.0, 40.0, 45.0,  50.0, 55.0,  60.0};
 constexpr double kYawPreference = 0.02;  // per rad^2
+// A foot always sharing its plate keeps its toes parallel to its partner's (its yaw is unused).
+constexpr double kNoTurn[] = {0.0};
+// Whether the plant stands beside its partner's plate at some moment (its yaw is used there).
+bool stands_alone(const Plant& p, const std::vector<planner::Configuration>& q) {
+  for (std::size_t k = 0; k < p.yaws.size(); ++k)
+    if (q[p.first + k][p.leg] != q[p.first + k][p.leg ^ 1]) return true;
+  return false;
+}
 double range_excess(double v, DofRange r) {
   const double mid = 0.5 * (r.min + r.max), half = 0.5 * (r.max - r.min);
   const double e = std::max(0.0, std::fabs(v - mid) - 0.8 * half);
@@ -89,9 +98,12 @@ std::vector<double> Performance::choose_foot_yaws() {
     const Skeleton& s = skeletons_[d];
     const double outward = side == 0 ? 1.0 : -1.0;
     double best = kInf, chosen = base[p];
-    for (double delta_deg : kYawCandidates) {
+    for (double delta_deg : stands_alone(plants_[p], configurations_)
+                                ? std::span<const double>(kYawCandidates)
+                                : std::span<const double>(kNoTurn)) {
       const double delta = delta_deg * kDegree;
       plants_[p].yaw = base[p] + outward * delta;
+      settle_plant(plants_[p]);
       double cost = kYawPreference * delta * delta;
       for (std::size_t i = 0; i < n; ++i) {
         if (plant_of_[i][leg] != int(p)) continue;
@@ -99,9 +111,8 @@ std::vector<double> Performance::choose_foot_yaws() {
         std::array<Vec3, 2> sole;
         std::array<double, 2> yaw{};
         for (int f = 0; f < 2; ++f) {
-          const Plant& q = plants_[plant_of_[i][2 * d + f]];
-          sole[f] = q.sole;
-          yaw[f] = q.yaw;
+          sole[f] = stand_sole(i, 2 * d + f);
+          yaw[f] = stand_yaw(i, 2 * d + f);
         }
         constrain_pelvis(s, k, sole, yaw, {0.0, 0.0}, {0.0, 0.0});
         cost += leg_cost(s, k, side, sole[side], yaw[side]);
@@ -112,6 +123,7 @@ std::vector<double> Performance::choose_foot_yaws() {
       }
     }
     plants_[p].yaw = chosen;
+    settle_plant(plants_[p]);
   }
   return base;
 }
@@ -148,9 +160,12 @@ void Performance::refine_foot_yaws(const std::vector<double>& rule_yaw) {
     if (cost(true) == 0.0) continue;
     const double outward = side == 0 ? 1.0 : -1.0;
     double best = kInf, chosen = plants_[p].yaw;
-    for (double delta_deg : kYawCandidates) {
+    for (double delta_deg : stands_alone(plants_[p], configurations_)
+                                ? std::span<const double>(kYawCandidates)
+                                : std::span<const double>(kNoTurn)) {
       const double delta = delta_deg * kDegree;
       plants_[p].yaw = rule_yaw[p] + outward * delta;
+      settle_plant(plants_[p]);
       build_swings();
       const double c = cost(false) + kYawPreference * delta * delta;
       if (c < best) {
@@ -159,6 +174,7 @@ void Performance::refine_foot_yaws(const std::vector<double>& rule_yaw) {
       }
     }
     plants_[p].yaw = chosen;
+    settle_plant(plants_[p]);
     build_swings();
   }
 }
@@ -169,12 +185,12 @@ KeyPosture Performance::rule_key(std::size_t i, int d, double bend, double shift
                                  double dip) const {
   const double ex = rhythm_.exaggeration;
   const Skeleton& s = skeletons_[d];
-  const Plant& pl = plants_[plant_of_[i][2 * d]];
-  const Plant& pr = plants_[plant_of_[i][2 * d + 1]];
+  const std::array<Vec3, 2> sole{stand_sole(i, 2 * d), stand_sole(i, 2 * d + 1)};
+  const std::array<double, 2> yaw{stand_yaw(i, 2 * d), stand_yaw(i, 2 * d + 1)};
   KeyPosture k;
   k.yaw = facing_[i];
   const Vec3 f = heading(k.yaw), left{-f.y, f.x, 0.0};
-  const Vec3 dv = pl.sole - pr.sole;
+  const Vec3 dv = sole[0] - sole[1];
   const double spread = length(flat(dv));
   const double fwd = dot(dv, f), lat = dot(dv, left);
   const double bow = smooth5((std::fabs(fwd) / std::max(spread, 1e-9) - 0.35) / 0.4);
@@ -203,7 +219,7 @@ KeyPosture Performance::rule_key(std::size_t i, int d, double bend, double shift
   // Pelvis over the feet, weighted onto the front foot in a bow stance
   const double w_left = 0.5 - 0.10 * bow * (fwd > 0.0 ? 1.0 : -1.0);
   Vec3 c =
-      flat(w_left * ankle_for(s, pl.sole, pl.yaw) + (1.0 - w_left) * ankle_for(s, pr.sole, pr.yaw));
+      flat(w_left * ankle_for(s, sole[0], yaw[0]) + (1.0 - w_left) * ankle_for(s, sole[1], yaw[1]));
   c += (d == kHeadDancer ? shift - 0.03 * s.scale() : shift) * f;
   // ... and sideways towards a higher foot (the hip over it rises, the leg under it bends).
   c += std::clamp(kHighSide * dv.z, -kHighSideMax, kHighSideMax) * left;
@@ -215,8 +231,7 @@ KeyPosture Performance::rule_key(std::size_t i, int d, double bend, double shift
   auto height_for = [&](double ext) {
     double hi = -kInf, lo = kInf;
     for (int side = 0; side < 2; ++side) {
-      const Plant& p = side == 0 ? pl : pr;
-      const Vec3 a = ankle_for(s, p.sole, p.yaw);
+      const Vec3 a = ankle_for(s, sole[side], yaw[side]);
       const Vec3 h = rotate(rp, s.offsets[side == 0 ? kLHip : kRHip]);
       const double dxy = horizontal_distance(c + h, a);
       // A trailing leg (hip ahead of its ankle) is kept straighter, like the rear leg of a
@@ -250,14 +265,14 @@ void Performance::build_keys() {
   // that leads into it (in the second pass, of the step that leaves it too), so that the
   // in-betweens are checked: joint limits and reach are hard (1e6 each), then body contact, the
   // tail's grip, and a preference for the plain rule.
-  const double T = rhythm_.step_seconds();
+  auto length = [&](std::size_t step) { return step_begin(step + 1) - step_begin(step); };
   bool both_sides = false;                    // second pass: the step leaving the key is scored too
   std::vector<std::vector<double>> extra(n);  // the check's moments, per key (below)
   auto moments = [&](std::size_t i) {
     std::vector<double> ts{step_begin(i)};
     for (double u : {0.1, 0.25, 0.4, 0.5, 0.55, 0.7, 0.85, 0.95}) {
-      if (i > 0) ts.push_back(step_begin(i - 1) + u * T);
-      if (both_sides && i + 1 < n) ts.push_back(step_begin(i) + u * T);
+      if (i > 0) ts.push_back(step_begin(i - 1) + u * length(i - 1));
+      if (both_sides && i + 1 < n) ts.push_back(step_begin(i) + u * length(i));
     }
     ts.insert(ts.end(), extra[i].begin(), extra[i].end());
     return ts;
@@ -383,7 +398,7 @@ void Performance::build_keys() {
     for (int k = 0;; ++k) {
       const double t = step_begin(step) + k / rate;
       if (t >= step_begin(step + 1)) break;
-      if (t - last < kKeyCheckSpacing * T) continue;
+      if (t - last < kKeyCheckSpacing * length(step)) continue;
       const DancerPoses p = search_pose(t, true);
       if (p.unreached_by[0] + p.unreached_by[1] == 0 && check_limits(p.pose[0]).empty() &&
           check_limits(p.pose[1]).empty())

@@ -54,6 +54,7 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
       skeletons_{head, tail} {
   validate_input();
   build_plants();
+  build_timing();
   const std::vector<double> rule_yaw = choose_foot_yaws();
   build_swings();
   build_keys();
@@ -70,6 +71,7 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
       skeletons_{head, tail} {
   validate_input();
   build_plants();
+  build_timing();
   if (search.keys.size() != configurations_.size() || search.plant_yaws.size() != plants_.size())
     throw std::invalid_argument(
         "performance: the search is for another plan (" + std::to_string(search.keys.size()) +
@@ -77,8 +79,10 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
         std::to_string(configurations_.size()) + " and " + std::to_string(plants_.size()) + ")");
   // The state the searching constructor ends in: final yaws, swings built from them, keys, and
   // actions (whose times do not depend on the yaws).
-  for (std::size_t p = 0; p < plants_.size(); ++p)
+  for (std::size_t p = 0; p < plants_.size(); ++p) {
     plants_[p].yaw = search.plant_yaws[p];
+    settle_plant(plants_[p]);
+  }
   build_swings();
   keys_ = search.keys;
   build_actions();
@@ -117,7 +121,7 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
 
   // Head dancer: trunk, feet on their targets, hands on the lion head's handles.
   const Skeleton& hs = skeletons_[kHeadDancer];
-  KeyPosture hk = blended(kHeadDancer, at);
+  KeyPosture hk = blended(kHeadDancer, at, t);
   Targets ht;
   for (int side = 0; side < 2; ++side) {
     ht.sole[side] = out.feet[side].sole;
@@ -136,7 +140,7 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
 
   // Tail dancer: trunk, feet, hands on the head dancer's waist.
   const Skeleton& ts = skeletons_[kTailDancer];
-  KeyPosture tk = blended(kTailDancer, at);
+  KeyPosture tk = blended(kTailDancer, at, t);
   Targets tt;
   for (int side = 0; side < 2; ++side) {
     tt.sole[side] = out.feet[2 + side].sole;

@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "anim/flight.h"
 #include "anim/math.h"
 #include "anim/rhythm.h"
 #include "anim/skeleton.h"
 #include "planner/configuration.h"
+#include "planner/move.h"
 #include "planner/pile.h"
 
 namespace liondance::anim {
@@ -32,14 +34,40 @@ enum class Stance {
 inline constexpr int kStanceCount = 5;
 const char* stance_name(Stance s);  // "ready", "horse", "bow-left", "bow-right", "empty"
 
-// Where one foot is held while it stands on a plate (exact lock: it does not move).
+// Where one foot is held while it stands on a plate. Its lock, the middle of the toe edge, does
+// not move; where the lion turns far from the foot's heading the foot pivots about it (on its
+// ball), from one configuration's heading to the next's.
 struct Plant {
   int leg = 0;
   planner::PileIndex pile = 0;
-  Vec3 sole;         // the sole's centre, on the plate top over the plate centre
-  double yaw = 0.0;  // the foot's heading, radians about +z
+  Vec3 sole;  // the sole's centre on the plate top as the foot lands
+  // The foot's heading, radians about +z, where the dancer's two feet stand on two plates (the
+  // searched value); on a shared plate it is shared_yaw, toes parallel to its partner's.
+  double yaw = 0.0;
   double t_land = 0.0;
   double t_lift = 0.0;  // +infinity for the last plant
+  bool shared = false;  // the dancer's other foot stands on this plate too, at some moment
+  // Where the sole's centre is placed: the plate centre, or beside its partner on a shared
+  // plate; it stands there at the lock's heading (lock_yaw), the middle of its headings.
+  Vec3 place;
+  Vec3 toe;  // the lock
+  double lock_yaw = 0.0;
+  double shared_yaw = 0.0;
+  double heading = 0.0;      // the lion's mean heading where the feet stand on two plates
+  std::size_t first = 0;     // the configuration it lands in
+  std::vector<double> yaws;  // its heading per configuration from `first`
+};
+
+// How one transition (configurations[i] -> [i + 1]) moves the lion: a step of one leg, a
+// dancer's jump (both its feet), or the lion's jump (all four; the head dancer first).
+struct Transition {
+  planner::MoveKind kind = planner::MoveKind::kStep;
+  int dancer = 0;  // the stepping or jumping dancer (the head dancer for the lion's jump)
+  int leg = 0;     // a step's leg
+  double t_begin = 0.0;
+  double t_end = 0.0;
+  int swing = -1;                     // a step's swing (index into Performance::swings())
+  std::array<int, 2> flight{-1, -1};  // per dancer, its flight (index into flights()) or -1
 };
 
 // One swing of a free foot from plate to plate.
@@ -70,9 +98,10 @@ struct Action {
   Stance from = Stance::kReady;
   Stance to = Stance::kReady;
   double t_begin = 0.0;  // anticipate: dip and shift the weight onto the support foot
-  double t_lift = 0.0;   // raise the free leg (and move the pelvis)
+  double t_lift = 0.0;   // raise the free leg (and move the pelvis); a jump's take-off
   double t_land = 0.0;   // lower the free leg onto its plate; then settle
   double t_end = 0.0;
+  planner::MoveKind kind = planner::MoveKind::kStep;  // a jump moves both the dancer's legs
 };
 
 // The points and frames the costume (and the renderer, through it) needs, per frame.
@@ -90,9 +119,10 @@ struct Anchors {
 // Where a foot is at a moment: planted (locked on plant `plant`) or swinging.
 struct FootState {
   bool planted = true;
-  int plant = 0;   // index into Performance::plants() when planted
-  int swing = -1;  // index into Performance::swings() when swinging
-  Vec3 sole;       // target position of the sole's centre (for a level foot)
+  int plant = 0;    // index into Performance::plants() when planted
+  int swing = -1;   // index into Performance::swings() when swinging
+  int flight = -1;  // index into Performance::flights() when in the air
+  Vec3 sole;        // target position of the sole's centre (for a level foot)
   double yaw = 0.0;
   // 0 while planted (the sole level at `yaw`); rising to 1 mid-swing, where the foot follows
   // the shank (neutral ankle) instead of staying level.
@@ -151,9 +181,10 @@ class Performance {
   // per second at it: check_rate.
   static constexpr double kCheckedBpm = 60.0;
 
-  // `configurations` as the planner returns them (start first); consecutive ones differ in
-  // exactly one leg. Throws std::invalid_argument for an empty list, a pile index out of
-  // range, a transition that moves other than one leg, or a bad rhythm.
+  // `configurations` as the planner returns them (start first); consecutive ones differ by a
+  // move: one leg (a step), both legs of one dancer (its jump) or all four (the lion's jump).
+  // Throws std::invalid_argument for an empty list, a pile index out of range, a transition
+  // that is no move, feet of both dancers on one pile, or a bad rhythm.
   Performance(planner::Piles piles, std::vector<planner::Configuration> configurations,
               const Rhythm& rhythm = {}, const Skeleton& head = make_skeleton(),
               const Skeleton& tail = make_skeleton());
@@ -182,8 +213,12 @@ class Performance {
   // Poses the searches evaluated while building this performance (their work; 0 when rebuilt
   // from a search).
   std::size_t search_poses() const { return search_poses_; }
+  // Transitions, each a step or a jump (the name stays from the paper's footsteps).
   std::size_t steps() const { return configurations_.size() - 1; }
   double step_begin(std::size_t step) const;  // the key posture times are step_begin(0..steps)
+  // A step takes the rhythm's step; a jump as many whole beats (at least a step's) as its
+  // crouch, push, flight, absorption and recovery need.
+  const std::vector<Transition>& transitions() const { return transitions_; }
 
   const planner::Piles& piles() const { return piles_; }
   const std::vector<planner::Configuration>& configurations() const { return configurations_; }
@@ -191,6 +226,7 @@ class Performance {
   const Skeleton& skeleton(int dancer) const { return skeletons_[dancer]; }
   const std::vector<Plant>& plants() const { return plants_; }
   const std::vector<Swing>& swings() const { return swings_; }
+  const std::vector<Flight>& flights() const { return flights_; }
   const std::vector<Action>& actions() const { return actions_; }
   const KeyPosture& key(std::size_t configuration, int dancer) const {
     return keys_[configuration][dancer];
@@ -207,8 +243,15 @@ class Performance {
   // pose_at, optionally without the tail dancer (the head dancer's key search needs only it).
   DancerPoses evaluate(double t, bool with_tail) const;
   DancerPoses search_pose(double t, bool with_tail);  // evaluate, counted in search_poses_
-  KeyPosture blended(int dancer, Located at) const;
+  KeyPosture blended(int dancer, Located at, double t) const;
   void build_plants();
+  void build_timing();  // transitions_ and flights_ from the plants' places, then plant times
+  void settle_plant(Plant& p) const;  // its headings per configuration and its lock, from yaw
+  double stand_yaw(std::size_t configuration, int leg) const;
+  Vec3 stand_sole(std::size_t configuration, int leg) const;
+  Vec3 plant_sole(const Plant& p, double yaw) const;  // the sole's centre at a heading
+  FlightPath flight_path(std::size_t step, int dancer) const;
+  void shape_flight(Flight& f) const;      // its pelvis from its path and times
   std::vector<double> choose_foot_yaws();  // returns the rule's yaws
   void refine_foot_yaws(const std::vector<double>& rule_yaw);
   // The plain posture rule for dancer d in configuration i (docs/anim.md, "Posture rules"), with
@@ -227,7 +270,9 @@ class Performance {
   std::vector<double> facing_;                // lion heading per configuration (unwrapped)
   std::vector<std::array<int, 4>> plant_of_;  // per configuration, each leg's plant
   std::vector<Plant> plants_;
-  std::vector<Swing> swings_;  // one per step
+  std::vector<Transition> transitions_;
+  std::vector<Swing> swings_;    // one per step
+  std::vector<Flight> flights_;  // one per jumping dancer per jump
   std::vector<Action> actions_;
   std::vector<std::array<KeyPosture, 2>> keys_;
   std::size_t search_poses_ = 0;

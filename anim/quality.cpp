@@ -73,6 +73,29 @@ double over_pile(const Sole& sole, const planner::Pile& pile) {
   return pile.radius - plan_distance(sole, pile);
 }
 
+// Whether two soles overlap seen from above (separating axes of the two rectangles).
+bool soles_overlap(const Sole& a, const Sole& b) {
+  auto corners = [](const Sole& s) {
+    std::array<Vec3, 4> c;
+    int n = 0;
+    for (double x : {-1.0, 1.0})
+      for (double y : {-1.0, 1.0})
+        c[n++] = s.centre + x * s.hx * s.fx + y * s.hy * s.fy;
+    return c;
+  };
+  const std::array<Vec3, 4> ca = corners(a), cb = corners(b);
+  for (const Vec3 axis : {a.fx, a.fy, b.fx, b.fy}) {
+    const Vec3 n = normalize(Vec3{axis.x, axis.y, 0.0});
+    double a_lo = kInf, a_hi = -kInf, b_lo = kInf, b_hi = -kInf;
+    for (const Vec3& c : ca)
+      a_lo = std::min(a_lo, dot(c, n)), a_hi = std::max(a_hi, dot(c, n));
+    for (const Vec3& c : cb)
+      b_lo = std::min(b_lo, dot(c, n)), b_hi = std::max(b_hi, dot(c, n));
+    if (a_hi < b_lo || b_hi < a_lo) return false;
+  }
+  return true;
+}
+
 // Depth of one sole in the ground or a pile (0 when clear).
 double sole_penetration(const Sole& sole, const planner::Piles& piles) {
   double deepest = std::max(0.0, -sole.bottom);  // the ground
@@ -150,17 +173,18 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
       if (f.planted) {
         const Plant& plant = perf.plants()[f.plant];
         const planner::Pile& pile = piles[plant.pile];
-        // The lock: the toe edge's middle (the whole sole when the heel is down).
+        // The lock: the toe edge's middle, which stays while the foot pivots; with the heel
+        // down the whole sole, at the heading it has pivoted to.
         const Vec3 toe = p.world[d][ankle].apply(toe_offset(s));
-        const Vec3 lock = plant.sole + (0.5 * s.foot_length()) *
-                                           Vec3{det_cos(plant.yaw), det_sin(plant.yaw), 0.0};
-        r.planted_slide_mm = std::max(r.planted_slide_mm, 1e3 * distance(toe, lock));
+        r.planted_slide_mm = std::max(r.planted_slide_mm, 1e3 * distance(toe, plant.toe));
         if (p.heel_raise[leg] == 0.0)
-          r.planted_slide_mm =
-              std::max(r.planted_slide_mm, 1e3 * distance(sole.centre, plant.sole));
+          r.planted_slide_mm = std::max(r.planted_slide_mm, 1e3 * distance(sole.centre, f.sole));
         r.max_heel_raise_deg = std::max(r.max_heel_raise_deg, p.heel_raise[leg] / kDegree);
+        // From where the plant places it: the plate centre, or beside its partner on a shared
+        // plate (a pivot moves it about the toe).
         r.plate_offset_mm = std::max(
-            r.plate_offset_mm, 1e3 * std::hypot(sole.centre.x - pile.x, sole.centre.y - pile.y));
+            r.plate_offset_mm,
+            1e3 * std::hypot(sole.centre.x - plant.place.x, sole.centre.y - plant.place.y));
         bool outside = false;
         for (double a : {-1.0, 1.0})
           for (double b : {-1.0, 1.0}) {
@@ -171,11 +195,30 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
       }
       r.penetration_mm = std::max(r.penetration_mm, 1e3 * sole_penetration(sole, piles));
       if (f.planted) continue;
-      const Swing& w = perf.swings()[f.swing];
+      // A swinging foot over plates other than its own two; a flying one over any but its
+      // dancer's take-off and landing plates.
+      auto own = [&](std::size_t k) {
+        if (f.swing >= 0) {
+          const Swing& w = perf.swings()[f.swing];
+          return k == w.from || k == w.to;
+        }
+        const Flight& fl = perf.flights()[f.flight];
+        return k == fl.from[0] || k == fl.from[1] || k == fl.to[0] || k == fl.to[1];
+      };
       for (std::size_t k = 0; k < piles.size(); ++k)
-        if (k != w.from && k != w.to && over_pile(sole, piles[k]) > 0.0)
+        if (!own(k) && over_pile(sole, piles[k]) > 0.0)
           r.min_swing_clearance_m =
               std::min(r.min_swing_clearance_m, sole.bottom - piles[k].height);
+    }
+    // Both feet of a dancer on one plate: their soles side by side, never overlapping.
+    for (int d = 0; d < 2; ++d) {
+      const FootState& a = p.feet[2 * d];
+      const FootState& b = p.feet[2 * d + 1];
+      if (!a.planted || !b.planted) continue;
+      if (perf.plants()[a.plant].pile != perf.plants()[b.plant].pile) continue;
+      const Skeleton& s = perf.skeleton(d);
+      r.soles_overlapping +=
+          soles_overlap(sole_of(s, p.world[d][kLAnkle]), sole_of(s, p.world[d][kRAnkle]));
     }
 
     // Joint limits
@@ -247,7 +290,8 @@ std::string describe(const QualityReport& r) {
   add("planted sole off plate centre: %.4f mm; corners off the plate: %d", r.plate_offset_mm,
       r.sole_outside_plate);
   add("foot penetration (piles, ground): %.4f mm", r.penetration_mm);
-  add("lowest swing over another plate: %.4f m", r.min_swing_clearance_m);
+  add("soles overlapping on a shared plate: %d", r.soles_overlapping);
+  add("lowest swing or flight over another plate: %.4f m", r.min_swing_clearance_m);
   add("IK reach failures: %d", r.ik_failures);
   add("joint-limit violations: %d (worst %.3f deg %s)", r.limit_violations,
       r.worst_limit_excess_deg, r.worst_limit_dof.c_str());

@@ -30,12 +30,14 @@ struct QualityReport {
   double planted_slide_mm = 0.0;
   double max_heel_raise_deg = 0.0;  // planted feet pivot about the toe edge when the ankle is
                                     // bent up too far
-  double plate_offset_mm =
-      0.0;                      // largest horizontal offset of a planted sole from its plate centre
+  // Largest horizontal offset of a planted sole from where its plant places it (the plate
+  // centre; beside its partner when both feet share the plate): raised heels and pivots move it.
+  double plate_offset_mm = 0.0;
   int sole_outside_plate = 0;   // planted foot-samples with a sole corner off its plate
+  int soles_overlapping = 0;    // samples with a dancer's two soles overlapping on one plate
   double penetration_mm = 0.0;  // deepest a sole goes into a pile (cylinder) or the ground
-  // Lowest a swinging sole passes above a plate under it (plates other than the swing's own
-  // two); +infinity when no swing passes over another plate.
+  // Lowest a swinging or flying sole passes above a plate under it (other than the swing's own
+  // two, or the jumping dancer's take-off and landing plates); +infinity when none does.
   double min_swing_clearance_m = 0.0;
 
   // Bodies

@@ -1,9 +1,10 @@
-// The timeline of a performance: when each transition runs (from the rhythm), where each foot
-// stands and when (plants), how it crosses (swings), the stance action graph's edges, and the
-// trunk's blend between the keys (docs/anim.md, "Rhythm", "Actions", "Swing curves").
+// The timeline of a performance: which move each transition is, when it runs (from the rhythm,
+// a jump as long as its flight needs), where each foot stands and when (plants), and the stance
+// action graph's edges (docs/anim.md, "Rhythm", "Moves", "Actions").
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -17,32 +18,24 @@ using namespace posture;
 namespace {
 
 constexpr double kTurnOut = 15.0 * kDegree;  // toes turned out, each foot
-constexpr double kDip = 0.03;                // pelvis dip during a step, metres per exaggeration
-constexpr double kSway = 0.03;               // pelvis shift onto the support foot, per exaggeration
-constexpr double kSwayRoll = 3.0 * kDegree;
-constexpr double kStepPitch = 3.0 * kDegree;
-constexpr double kLiftExtra = 0.04;   // extra swing lift per unit exaggeration, metres
-constexpr double kOwnLift = 0.06;     // lift above its own two plates when nothing is between
-constexpr double kPelvisLate = 0.65;  // a step's pelvis height change takes this share of it
-// A swinging foot at least this x leg length under its hip; more on a step down or over another
-// pile, where the foot stays high while the pelvis sinks (less folded the hip past its range).
-constexpr double kSwingDrop = 0.40;
-constexpr double kSwingDropHigh = 0.50;
-constexpr double kStepDown = 0.10;     // metres down that make a step a step down
-constexpr double kRelaxSpan = 0.22;    // swing phase over which the free foot's ankle relaxes
-constexpr double kTravelBegin = 0.05;  // swing phase where horizontal travel starts
-constexpr double kTravelSpan = 0.9;
-constexpr double kRiseMin = 0.12;  // fastest rise / fall, as a fraction of the swing
-
-// u with smooth5(u) = y, y in [0, 1] (bisection: smooth5 is increasing).
-double smooth5_inverse(double y) {
-  double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (smooth5(mid) < y ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+// Both feet on one plate stand side by side, their toes parallel, each turning by up to
+// kSharedTurn without crossing the line between them, this much clear of it (x H / 1.75).
+constexpr double kSharedTurn = 5.0 * kDegree;
+constexpr double kSharedGap = 0.004;
+// A planted foot pivots on its ball where the lion turns further than this from the heading the
+// foot was set for.
+constexpr double kPivotComfort = 20.0 * kDegree;
+constexpr double kPlateMargin = 0.002;  // a pivoting sole's corners stay this far inside the rim
+// A jump: the hips above the ankles at take-off and at landing (x leg length), the lowest the
+// crouch before and the absorption after take each dancer (the tail dancer carries no lion head
+// and crouches deeper), and how far the feet are drawn up mid-flight.
+constexpr double kTakeOffExtension = 0.86;
+constexpr double kLandingExtension = 0.88;
+constexpr std::array<double, 2> kJumpCrouch{0.74, 0.66};
+constexpr double kTuck = 0.22;
+constexpr double kLandingBack = 0.10;  // the pelvis lands behind the feet (x H / 1.75) ...
+// ... and its momentum carries it forward over them as it absorbs.
+constexpr double kFlightLift = 0.04;  // feet over other plates by the clearance and this
 
 double turn_out(int leg) {
   return leg % 2 == 0 ? kTurnOut : -kTurnOut;
@@ -53,31 +46,37 @@ double turn_out(int leg) {
 void Performance::validate_input() const {
   validate(rhythm_);
   if (configurations_.empty()) throw std::invalid_argument("performance: no configurations");
-  if (!std::isfinite(duration()))
-    throw std::invalid_argument("performance: " + std::to_string(steps()) +
-                                " steps would last longer than can be timed");
   for (std::size_t i = 0; i < configurations_.size(); ++i) {
+    const planner::Configuration& q = configurations_[i];
     for (int leg = 0; leg < planner::kLegCount; ++leg)
-      if (configurations_[i][leg] >= piles_.size())
+      if (q[leg] >= piles_.size())
         throw std::invalid_argument("performance: configuration " + std::to_string(i) +
-                                    " names pile " + std::to_string(configurations_[i][leg]) +
-                                    " of " + std::to_string(piles_.size()));
+                                    " names pile " + std::to_string(q[leg]) + " of " +
+                                    std::to_string(piles_.size()));
+    for (int a : {0, 1})
+      for (int b : {2, 3})
+        if (q[a] == q[b])
+          throw std::invalid_argument("performance: configuration " + std::to_string(i) +
+                                      " puts feet of both dancers on pile " + std::to_string(q[a]));
     if (i == 0) continue;
-    int moved = 0;
-    for (int leg = 0; leg < planner::kLegCount; ++leg)
-      moved += configurations_[i][leg] != configurations_[i - 1][leg];
-    if (moved != 1)
-      throw std::invalid_argument("performance: transition " + std::to_string(i - 1) + " moves " +
-                                  std::to_string(moved) + " legs (one expected)");
+    if (!planner::transition_kind(configurations_[i - 1], q)) {
+      int moved = 0;
+      for (int leg = 0; leg < planner::kLegCount; ++leg)
+        moved += q[leg] != configurations_[i - 1][leg];
+      throw std::invalid_argument(
+          "performance: transition " + std::to_string(i - 1) + " moves " + std::to_string(moved) +
+          " legs (a move is one leg, both legs of one dancer, or all four)");
+    }
   }
 }
 
 double Performance::step_begin(std::size_t step) const {
-  return rhythm_.lead_in_seconds() + double(step) * rhythm_.step_seconds();
+  if (transitions_.empty()) return rhythm_.lead_in_seconds();
+  return step < transitions_.size() ? transitions_[step].t_begin : transitions_.back().t_end;
 }
 
 double Performance::duration() const {
-  return rhythm_.shot_seconds(steps());
+  return step_begin(steps()) + rhythm_.hold_seconds();
 }
 
 int Performance::frame_count(double fps) const {
@@ -101,7 +100,7 @@ double Performance::check_rate(double rate) const {
   return beat > checked ? rate * (checked / beat) : rate;
 }
 
-// Plants: where each foot stands, from when to when ----------------------------------------
+// Plants: where each foot stands (the times come with the timing) -------------------------
 void Performance::build_plants() {
   const std::size_t n = configurations_.size();
   // The lion's heading per configuration: from the tail dancer's feet to the head dancer's.
@@ -115,209 +114,284 @@ void Performance::build_plants() {
   }
   plant_of_.assign(n, {});
   plants_.clear();
-  for (int leg = 0; leg < 4; ++leg) {
-    const planner::Pile& p = piles_[configurations_[0][leg]];
-    plants_.push_back({leg,
-                       configurations_[0][leg],
-                       {p.x, p.y, p.height},
-                       facing_[0] + turn_out(leg),
-                       -kInf,
-                       kInf});
-    plant_of_[0][leg] = leg;
-  }
-  const double T = rhythm_.step_seconds();
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    plant_of_[i + 1] = plant_of_[i];
-    int leg = 0;
-    while (configurations_[i + 1][leg] == configurations_[i][leg])
-      ++leg;
-    const double t0 = step_begin(i);
-    plants_[plant_of_[i][leg]].t_lift = t0 + rhythm_.anticipation * T;
-    const planner::Pile& p = piles_[configurations_[i + 1][leg]];
-    plants_.push_back({leg,
-                       configurations_[i + 1][leg],
-                       {p.x, p.y, p.height},
-                       facing_[i + 1] + turn_out(leg),
-                       t0 + (1.0 - rhythm_.settle) * T,
-                       kInf});
-    plant_of_[i + 1][leg] = int(plants_.size() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) plant_of_[i] = plant_of_[i - 1];
+    for (int leg = 0; leg < 4; ++leg) {
+      if (i > 0 && configurations_[i][leg] == configurations_[i - 1][leg]) continue;
+      const planner::Pile& p = piles_[configurations_[i][leg]];
+      Plant plant;
+      plant.leg = leg;
+      plant.pile = configurations_[i][leg];
+      plant.place = {p.x, p.y, p.height};
+      plant.t_land = -kInf;
+      plant.t_lift = kInf;
+      plant.first = i;
+      plants_.push_back(std::move(plant));
+      plant_of_[i][leg] = int(plants_.size() - 1);
+    }
   }
   // A planted foot points along the lion's mean heading over the configurations it stands in
-  // (the whole plan is known), so a turning lion twists hips and ankles least.
-  std::vector<double> sum(plants_.size(), 0.0);
-  std::vector<int> count(plants_.size(), 0);
+  // (the whole plan is known), so a turning lion twists hips and ankles least. Feet sharing a
+  // plate stand side by side across the dancer's heading where they share it, toes parallel.
+  std::vector<double> sum(plants_.size(), 0.0), shared_sum(plants_.size(), 0.0);
+  std::vector<int> count(plants_.size(), 0), shared_count(plants_.size(), 0);
   for (std::size_t i = 0; i < n; ++i)
     for (int leg = 0; leg < 4; ++leg) {
-      sum[plant_of_[i][leg]] += facing_[i];
-      ++count[plant_of_[i][leg]];
+      const int p = plant_of_[i][leg];
+      plants_[p].yaws.push_back(0.0);
+      if (configurations_[i][leg] == configurations_[i][leg ^ 1]) {
+        shared_sum[p] += facing_[i];
+        ++shared_count[p];
+      } else {
+        sum[p] += facing_[i];
+        ++count[p];
+      }
     }
-  for (std::size_t k = 0; k < plants_.size(); ++k)
-    plants_[k].yaw = sum[k] / count[k] + turn_out(plants_[k].leg);
-}
-
-// Swings: the corridor under each step and the height the sole crosses at ------------------
-void Performance::build_swings() {
-  swings_.clear();
-  for (std::size_t i = 0; i + 1 < configurations_.size(); ++i) {
-    int leg = 0;
-    while (configurations_[i + 1][leg] == configurations_[i][leg])
-      ++leg;
-    const Plant& a = plants_[plant_of_[i][leg]];
-    const Plant& b = plants_[plant_of_[i + 1][leg]];
-    const Skeleton& s = skeletons_[dancer_of_leg(leg)];
-    Swing w;
-    w.step = int(i);
-    w.leg = leg;
-    w.from = a.pile;
-    w.to = b.pile;
-    w.t_lift = a.t_lift;
-    w.t_land = b.t_land;
-    w.sole_from = a.sole;
-    w.sole_to = b.sole;
-    w.yaw_from = a.yaw;
-    w.yaw_to = wrap_near(b.yaw, a.yaw);
-    // Corridor: plates within (plate radius + the sole's half diagonal + 5 cm) of the
-    // straight line between the two plate centres, seen from above.
-    const double half_diag =
-        0.5 * std::sqrt(s.foot_length() * s.foot_length() + s.foot_width() * s.foot_width());
-    auto under_sole = [&](std::size_t p) { return piles_[p].radius + half_diag + 0.05; };
-    const Vec3 ab = flat(b.sole - a.sole);
-    const double ab2 = dot(ab, ab);
-    w.highest = std::max(a.sole.z, b.sole.z);
-    double h_first = 1.0, h_last = 0.0;  // horizontal progress over the first / last corridor plate
-    for (std::size_t p = 0; p < piles_.size(); ++p) {
-      if (p == a.pile || p == b.pile) continue;
-      const Vec3 c{piles_[p].x, piles_[p].y, 0.0};
-      const Vec3 ac = c - flat(a.sole);
-      const double u = ab2 > 0.0 ? std::clamp(dot(ac, ab) / ab2, 0.0, 1.0) : 0.0;
-      const double reach = under_sole(p);
-      if (length(ac - u * ab) > reach) continue;
-      w.corridor.push_back(planner::PileIndex(p));
-      w.highest = std::max(w.highest, piles_[p].height);
-      // Where the sole (a disc of its half diagonal) starts and stops overlapping the plate:
-      // |ac - h ab| = reach.
-      const double m = dot(ac, ab), disc = m * m - ab2 * (dot(ac, ac) - reach * reach);
-      const double root = std::sqrt(std::max(disc, 0.0));
-      h_first = std::min(h_first, std::clamp((m - root) / ab2, 0.0, 1.0));
-      h_last = std::max(h_last, std::clamp((m + root) / ab2, 0.0, 1.0));
+  for (std::size_t k = 0; k < plants_.size(); ++k) {
+    Plant& p = plants_[k];
+    p.shared = shared_count[k] > 0;
+    if (p.shared) {
+      p.shared_yaw = shared_sum[k] / shared_count[k];
+      const Skeleton& s = skeletons_[dancer_of_leg(p.leg)];
+      const double offset = 0.5 * s.foot_width() + 0.5 * s.foot_length() * det_sin(kSharedTurn) +
+                            kSharedGap * s.scale();
+      const Vec3 left{-det_sin(p.shared_yaw), det_cos(p.shared_yaw), 0.0};
+      p.place += (p.leg % 2 == 0 ? offset : -offset) * left;
     }
-    w.drop = w.corridor.empty() && w.sole_to.z >= w.sole_from.z - kStepDown ? kSwingDrop
-                                                                            : kSwingDropHigh;
-    w.apex = (w.corridor.empty() ? w.highest + kOwnLift : w.highest + kClearance) +
-             kLiftExtra * rhythm_.exaggeration;
-    auto phase_at = [](double h) { return kTravelBegin + kTravelSpan * smooth5_inverse(h); };
-    const double span = std::sqrt(ab2);
-    if (w.corridor.empty() && span > 0.0) {
-      // Nothing between: the sole is at the apex only while it is over the higher plate. On a
-      // step down it starts down once it has left its own plate (held up, it kept the hip over
-      // the lower support foot too high); on a step up it is still rising until it comes over
-      // the plate it goes to.
-      const double leave = under_sole(a.pile) / span, arrive = 1.0 - under_sole(b.pile) / span;
-      if (w.sole_to.z < w.sole_from.z - kStepDown && leave < 1.0)
-        w.fall_begin = std::clamp(phase_at(leave), 0.5, w.fall_begin);
-      if (w.sole_to.z > w.sole_from.z + kStepDown && arrive > 0.0)
-        w.rise_end = std::clamp(phase_at(arrive), w.rise_end, 0.5);
-    }
-    // The sole is up at the apex before it reaches the first corridor plate and stays there
-    // until it has left the last one.
-    if (!w.corridor.empty()) {
-      w.rise_end = std::clamp(phase_at(h_first), kRiseMin, w.rise_end);
-      w.fall_begin = std::clamp(phase_at(h_last), w.fall_begin, 1.0 - kRiseMin);
-    }
-    swings_.push_back(std::move(w));
+    p.heading = count[k] > 0 ? sum[k] / count[k] : p.shared_yaw;
+    p.yaw = p.heading + turn_out(p.leg);
+    settle_plant(p);
   }
 }
 
-// Actions: one edge of the stance action graph per footstep.
-void Performance::build_actions() {
+// A plant's heading in each configuration it stands in: its own where the feet stand on two
+// plates, turning with the lion only beyond kPivotComfort from the heading it was chosen for;
+// toes parallel to its partner's where they share the plate. Its lock is where the sole's
+// centre stands on its place at the middle of those headings.
+void Performance::settle_plant(Plant& p) const {
+  double lo = kInf, hi = -kInf;
+  for (std::size_t k = 0; k < p.yaws.size(); ++k) {
+    const std::size_t i = p.first + k;
+    double yaw = p.shared_yaw;
+    if (configurations_[i][p.leg] != configurations_[i][p.leg ^ 1]) {
+      const double turn = facing_[i] - p.heading;
+      yaw = p.yaw + (turn > kPivotComfort    ? turn - kPivotComfort
+                     : turn < -kPivotComfort ? turn + kPivotComfort
+                                             : 0.0);
+    }
+    if (k > 0) yaw = wrap_near(yaw, p.yaws[k - 1]);
+    p.yaws[k] = yaw;
+    lo = std::min(lo, yaw);
+    hi = std::max(hi, yaw);
+  }
+  p.lock_yaw = p.shared ? p.shared_yaw : lo == hi ? lo : 0.5 * (lo + hi);
+  const Skeleton& s = skeletons_[dancer_of_leg(p.leg)];
+  const double half = 0.5 * s.foot_length();
+  p.toe = p.place + half * heading(p.lock_yaw);
+  // Pivoting about the toe swings the heel round: the headings keep every sole corner on the
+  // plate, closer to the lock's heading where they would not (a bisection on their share).
+  const planner::Pile& pile = piles_[p.pile];
+  auto on_plate = [&](double share) {
+    for (double raw : p.yaws) {
+      const double yaw = p.lock_yaw + share * (raw - p.lock_yaw);
+      const Vec3 f = heading(yaw), l{-f.y, f.x, 0.0};
+      const Vec3 c = p.toe - half * f;
+      for (double a : {-1.0, 1.0})
+        for (double b : {-1.0, 1.0}) {
+          const Vec3 q = c + (a * half) * f + (b * 0.5 * s.foot_width()) * l;
+          if (std::hypot(q.x - pile.x, q.y - pile.y) > pile.radius - kPlateMargin) return false;
+        }
+    }
+    return true;
+  };
+  if (lo != hi && !on_plate(1.0)) {
+    double fits = 0.0, fails = 1.0;
+    for (int round = 0; round < 30; ++round) {
+      const double mid = 0.5 * (fits + fails);
+      (on_plate(mid) ? fits : fails) = mid;
+    }
+    for (double& yaw : p.yaws)
+      yaw = p.lock_yaw + fits * (yaw - p.lock_yaw);
+  }
+  p.sole = plant_sole(p, p.yaws.front());
+}
+
+Vec3 Performance::plant_sole(const Plant& p, double yaw) const {
+  if (yaw == p.lock_yaw) return p.place;
+  return p.toe - (0.5 * skeletons_[dancer_of_leg(p.leg)].foot_length()) * heading(yaw);
+}
+
+double Performance::stand_yaw(std::size_t i, int leg) const {
+  const Plant& p = plants_[plant_of_[i][leg]];
+  return p.yaws[i - p.first];
+}
+
+Vec3 Performance::stand_sole(std::size_t i, int leg) const {
+  const Plant& p = plants_[plant_of_[i][leg]];
+  return plant_sole(p, p.yaws[i - p.first]);
+}
+
+// Jumps: where the dancer leaves and lands, and its pelvis over the feet then --------------
+FlightPath Performance::flight_path(std::size_t i, int d) const {
+  const Skeleton& s = skeletons_[d];
+  FlightPath path;
+  for (int side = 0; side < 2; ++side) {
+    path.sole_from[side] = stand_sole(i, 2 * d + side);
+    path.sole_to[side] = stand_sole(i + 1, 2 * d + side);
+  }
+  const Vec3 from_mid = 0.5 * (path.sole_from[0] + path.sole_from[1]);
+  const Vec3 to_mid = 0.5 * (path.sole_to[0] + path.sole_to[1]);
+  const Vec3 along = normalize(flat(to_mid - from_mid), heading(facing_[i + 1]));
+  const double low_from = std::min(path.sole_from[0].z, path.sole_from[1].z);
+  const double low_to = std::min(path.sole_to[0].z, path.sole_to[1].z);
+  path.pelvis_off = flat(from_mid);
+  path.pelvis_off.z = low_from + s.ankle_height() + kTakeOffExtension * s.leg();
+  path.pelvis_land = flat(to_mid) - (kLandingBack * s.scale()) * along;
+  path.pelvis_land.z = low_to + s.ankle_height() + kLandingExtension * s.leg();
+  path.tuck = kTuck * s.leg();
+  path.half_sole = 0.5 * std::hypot(s.foot_length(), s.foot_width());
+  path.clearance = kClearance + kFlightLift;
+  return path;
+}
+
+// The crouch and the absorbed pelvis: reached from and left at rest, covering the push's and the
+// absorption's depth at half the flight's speed (over the feet; flight_pelvis adds the keys'
+// lean).
+void Performance::shape_flight(Flight& f) const {
+  f.pelvis_crouch = f.path.pelvis_off - (0.5 * (f.t_off - f.t_crouch)) * f.launch_velocity();
+  f.pelvis_absorbed = f.path.pelvis_land + (0.5 * (f.t_absorbed - f.t_land)) * f.landing_velocity();
+}
+
+// Timing: steps take the rhythm's step, jumps what their flights need ------------------------
+void Performance::build_timing() {
   const std::size_t n = configurations_.size();
-  actions_.clear();
+  transitions_.assign(n - 1, {});
+  flights_.clear();
+  const double T = rhythm_.step_seconds(), beat = rhythm_.seconds_per_beat();
+  double steps_before = 0.0, jump_beats = 0.0;  // whole step counts keep a walk's times exact
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Swing& w = swings_[i];
-    const int d = dancer_of_leg(w.leg);
-    actions_.push_back({int(i), d, w.leg, keys_[i][d].stance, keys_[i + 1][d].stance, step_begin(i),
-                        w.t_lift, w.t_land, step_begin(i + 1)});
+    Transition& tr = transitions_[i];
+    tr.kind = *planner::transition_kind(configurations_[i], configurations_[i + 1]);
+    tr.t_begin = rhythm_.lead_in_seconds() + steps_before * T + jump_beats * beat;
+    if (tr.kind == planner::MoveKind::kStep) {
+      while (configurations_[i + 1][tr.leg] == configurations_[i][tr.leg])
+        ++tr.leg;
+      tr.dancer = dancer_of_leg(tr.leg);
+      tr.t_end = tr.t_begin + T;
+      steps_before += 1.0;
+      continue;
+    }
+    tr.dancer = configurations_[i + 1][0] != configurations_[i][0] ? kHeadDancer : kTailDancer;
+    tr.leg = 2 * tr.dancer;
+    // Each jumping dancer's flight: its path from the plants, its airtime and phases.
+    std::array<FlightTiming, 2> timing{};
+    for (int d = 0; d < 2; ++d) {
+      if (configurations_[i + 1][2 * d] == configurations_[i][2 * d]) continue;
+      const Skeleton& s = skeletons_[d];
+      Flight f;
+      f.step = int(i);
+      f.dancer = d;
+      for (int side = 0; side < 2; ++side) {
+        f.from[side] = configurations_[i][2 * d + side];
+        f.to[side] = configurations_[i + 1][2 * d + side];
+      }
+      f.path = flight_path(i, d);
+      const double airtime = flight_airtime(f.path, piles_, f.from, f.to, &f.corridor);
+      timing[d] = flight_timing(f.path, airtime, (kTakeOffExtension - kJumpCrouch[d]) * s.leg(),
+                                (kLandingExtension - kJumpCrouch[d]) * s.leg());
+      tr.flight[d] = int(flights_.size());
+      flights_.push_back(std::move(f));
+    }
+    // Take-off times from the transition's start: the head dancer leads the lion's jump, the
+    // tail dancer leaving lion_jump_lag of the head dancer's flight after it.
+    std::array<double, 2> off{};
+    double needed = 0.0;
+    if (tr.kind == planner::MoveKind::kLionJump) {
+      off[0] = timing[0].crouch + timing[0].push;
+      off[1] = off[0] + rhythm_.lion_jump_lag * timing[0].airtime;
+      const double short_by = timing[1].crouch + timing[1].push - off[1];
+      if (short_by > 0.0) off[0] += short_by, off[1] += short_by;
+    } else {
+      off[tr.dancer] = timing[tr.dancer].crouch + timing[tr.dancer].push;
+    }
+    for (int d = 0; d < 2; ++d)
+      if (tr.flight[d] >= 0)
+        needed =
+            std::max(needed, off[d] + timing[d].airtime + timing[d].absorb + timing[d].recover);
+    // Whole beats, at least a step's: the spare time lengthens the crouch and the recovery.
+    const double beats = std::max(rhythm_.beats_per_step, std::ceil(needed / beat - 1e-9));
+    const double length = beats * beat, spare = 0.5 * std::max(length - needed, 0.0);
+    tr.t_end = tr.t_begin + length;
+    jump_beats += beats;
+    for (int d = 0; d < 2; ++d) {
+      if (tr.flight[d] < 0) continue;
+      Flight& f = flights_[tr.flight[d]];
+      f.t_begin = tr.t_begin;
+      f.t_off = tr.t_begin + off[d] + spare;
+      f.t_crouch = f.t_off - timing[d].push;
+      f.t_land = f.t_off + timing[d].airtime;
+      f.t_absorbed = f.t_land + timing[d].absorb;
+      f.t_end = tr.t_end;
+      shape_flight(f);
+    }
+  }
+  if (!std::isfinite(duration()))
+    throw std::invalid_argument("performance: " + std::to_string(steps()) +
+                                " steps would last longer than can be timed");
+  // When each foot lands and lifts.
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Transition& tr = transitions_[i];
+    for (int leg = 0; leg < 4; ++leg) {
+      if (configurations_[i + 1][leg] == configurations_[i][leg]) continue;
+      double lift = 0.0, land = 0.0;
+      if (tr.kind == planner::MoveKind::kStep) {
+        lift = tr.t_begin + rhythm_.anticipation * T;
+        land = tr.t_begin + (1.0 - rhythm_.settle) * T;
+      } else {
+        const Flight& f = flights_[tr.flight[dancer_of_leg(leg)]];
+        lift = f.t_off;
+        land = f.t_land;
+      }
+      plants_[plant_of_[i][leg]].t_lift = lift;
+      plants_[plant_of_[i + 1][leg]].t_land = land;
+    }
   }
 }
 
-// Where the trunk and the feet are in time ---------------------------------------------------
+// Actions: one edge of the stance action graph per stepping or jumping dancer and move.
+void Performance::build_actions() {
+  actions_.clear();
+  for (std::size_t i = 0; i < transitions_.size(); ++i) {
+    const Transition& tr = transitions_[i];
+    for (int d = 0; d < 2; ++d) {
+      if (tr.kind == planner::MoveKind::kStep && d != tr.dancer) continue;
+      if (tr.kind != planner::MoveKind::kStep && tr.flight[d] < 0) continue;
+      double lift = 0.0, land = 0.0;
+      if (tr.kind == planner::MoveKind::kStep) {
+        lift = swings_[tr.swing].t_lift;
+        land = swings_[tr.swing].t_land;
+      } else {
+        lift = flights_[tr.flight[d]].t_off;
+        land = flights_[tr.flight[d]].t_land;
+      }
+      actions_.push_back({int(i), d, tr.kind == planner::MoveKind::kStep ? tr.leg : 2 * d,
+                          keys_[i][d].stance, keys_[i + 1][d].stance, tr.t_begin, lift, land,
+                          tr.t_end, tr.kind});
+    }
+  }
+}
 
 Performance::Located Performance::locate(double t) const {
   if (steps() == 0) return {0, 0.0};
-  const double s = (t - rhythm_.lead_in_seconds()) / rhythm_.step_seconds();
-  if (!(s > 0.0)) return {0, 0.0};
-  if (s >= double(steps())) return {steps() - 1, 1.0};
-  const std::size_t i = std::min(std::size_t(std::floor(s)), steps() - 1);
-  return {i, clamp01(s - double(i))};
-}
-
-KeyPosture Performance::blended(int d, Located at) const {
-  if (steps() == 0) return keys_[0][d];
-  const KeyPosture& k0 = keys_[at.step][d];
-  const KeyPosture& k1 = keys_[at.step + 1][d];
-  KeyPosture k = mix(k0, k1, smooth5(at.u));
-  // The pelvis rises early on a step up and sinks late on a step down, so that the free foot
-  // has room under the hip while it is high (raise the leg, move the pelvis, lower the leg).
-  // (sinking ends by the landing, 1 - settle).
-  const double land = 1.0 - rhythm_.settle;
-  const double sz = k1.pelvis.z > k0.pelvis.z
-                        ? smooth5(at.u / kPelvisLate)
-                        : smooth5((at.u - (land - kPelvisLate)) / kPelvisLate);
-  k.pelvis.z = k0.pelvis.z + sz * (k1.pelvis.z - k0.pelvis.z);
-  // The stepping dancer: dip, shift onto the support foot, lean over it.
-  const Swing& w = swings_[at.step];
-  if (dancer_of_leg(w.leg) == d) {
-    const double b = bump3(at.u) * rhythm_.exaggeration;
-    const int support = w.leg ^ 1;
-    const Vec3 to_support =
-        normalize(flat(plants_[plant_of_[at.step][support]].sole - w.sole_from), {0, 0, 0});
-    const double scale = skeletons_[d].scale();
-    k.pelvis += b * (kSway * scale) * to_support;
-    k.pelvis.z -= b * kDip * scale;
-    const double lean_left = support % 2 == 0 ? 1.0 : -1.0;
-    k.chest_roll -= b * kSwayRoll * lean_left;
-    k.pelvis_pitch += b * kStepPitch;
-  }
-  return k;
-}
-
-FootState Performance::foot_at(int leg, double t) const {
-  FootState f;
-  const Located at = locate(t);
-  std::size_t config = 0;
-  if (steps() > 0) {
-    const Swing& w = swings_[at.step];
-    config = at.step;
-    if (w.leg == leg) {
-      const double T = rhythm_.step_seconds();
-      const double t_in = at.u * T;  // from the step's beginning
-      const double lift = rhythm_.anticipation * T, land = (1.0 - rhythm_.settle) * T;
-      const double v = land > lift ? (t_in - lift) / (land - lift) : 1.0;
-      if (v >= 1.0) config = at.step + 1;
-      if (v > 0.0 && v < 1.0) {
-        // Swing: rise (v in [0, rise_end]), cross at the apex, come down (v in [fall_begin,
-        // 1]); horizontal travel on v in [0.1, 0.9]. All quintic: C2 throughout.
-        const double h = smooth5((v - kTravelBegin) / kTravelSpan);
-        Vec3 p = lerp(w.sole_from, w.sole_to, h);
-        p.z = v < 0.5 ? w.sole_from.z + (w.apex - w.sole_from.z) * smooth5(v / w.rise_end)
-                      : w.sole_to.z +
-                            (w.apex - w.sole_to.z) * smooth5((1.0 - v) / (1.0 - w.fall_begin));
-        f.planted = false;
-        f.plant = -1;
-        f.swing = int(at.step);
-        f.sole = p;
-        f.yaw = w.yaw_from + h * (w.yaw_to - w.yaw_from);
-        f.relax = smooth5(v / kRelaxSpan) * smooth5((1.0 - v) / kRelaxSpan);
-        return f;
-      }
-    } else if (at.u >= 1.0) {
-      config = at.step + 1;
-    }
-  }
-  f.plant = plant_of_[config][leg];
-  f.sole = plants_[f.plant].sole;
-  f.yaw = plants_[f.plant].yaw;
-  return f;
+  if (!(t > transitions_.front().t_begin)) return {0, 0.0};
+  if (t >= transitions_.back().t_end) return {steps() - 1, 1.0};
+  // The last transition beginning at or before t.
+  const auto it =
+      std::upper_bound(transitions_.begin(), transitions_.end(), t,
+                       [](double time, const Transition& tr) { return time < tr.t_begin; });
+  const std::size_t i = std::size_t(it - transitions_.begin()) - 1;
+  const Transition& tr = transitions_[i];
+  return {i, clamp01((t - tr.t_begin) / (tr.t_end - tr.t_begin))};
 }
 
 }  // namespace liondance::anim

@@ -25,13 +25,20 @@ inline planner::CostWeights paper_costs() {
   return planner::CostWeights{};
 }
 
-// The planner's own plan with the paper's cost, unrehearsed: an animator regression shows here
-// instead of being planned round.
+// The paper's model: steps only (no jumps), no grip.
+inline planner::Limits paper_limits() {
+  planner::Limits limits;
+  limits.max_jump = 0.0;
+  return limits;
+}
+
+// The planner's own plan with the paper's model and cost, unrehearsed: an animator regression
+// shows here instead of being planned round.
 inline PlanCase plan_case(planner::LayoutKind kind, std::uint64_t seed) {
   PlanCase c;
   c.name = std::string(planner::layout_name(kind)) + " seed " + std::to_string(seed);
   c.layout = planner::generate_layout({kind, 0, seed, 0});
-  planner::Planner planner(c.layout.piles, planner::Limits{}, paper_costs());
+  planner::Planner planner(c.layout.piles, paper_limits(), paper_costs());
   c.plan = planner.plan(c.layout.start, c.layout.goal);
   return c;
 }

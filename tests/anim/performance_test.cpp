@@ -100,9 +100,21 @@ TEST(Performance, PlantedFeetStayOnTheirPlates) {
   int checked = 0;
   for (const Plant& plant : perf.plants()) {
     const planner::Pile& pile = perf.piles()[plant.pile];
-    EXPECT_DOUBLE_EQ(plant.sole.x, pile.x);
-    EXPECT_DOUBLE_EQ(plant.sole.y, pile.y);
     EXPECT_DOUBLE_EQ(plant.sole.z, pile.height);
+    EXPECT_DOUBLE_EQ(plant.place.z, pile.height);
+    if (plant.shared) {
+      // Beside its partner, across the dancer's heading, by half a foot width and a little.
+      const double w = perf.skeleton(dancer_of_leg(plant.leg)).foot_width();
+      const double off = std::hypot(plant.place.x - pile.x, plant.place.y - pile.y);
+      EXPECT_GT(off, 0.5 * w);
+      EXPECT_LT(off, 0.5 * w + 0.02);
+      const double side = -std::sin(plant.shared_yaw) * (plant.place.x - pile.x) +
+                          std::cos(plant.shared_yaw) * (plant.place.y - pile.y);
+      EXPECT_NEAR(side, plant.leg % 2 == 0 ? off : -off, 1e-9) << "the left foot on the left";
+    } else {
+      EXPECT_DOUBLE_EQ(plant.place.x, pile.x);
+      EXPECT_DOUBLE_EQ(plant.place.y, pile.y);
+    }
     const double t0 = std::max(plant.t_land, 0.0) + 1e-9, t1 = std::min(plant.t_lift, end) - 1e-9;
     for (double t = t0; t <= t1; t += (t1 - t0) / 8.0 + 1e-9) {
       const DancerPoses p = perf.pose_at(t);
@@ -111,11 +123,15 @@ TEST(Performance, PlantedFeetStayOnTheirPlates) {
       const int d = dancer_of_leg(plant.leg);
       const Skeleton& s = perf.skeleton(d);
       const Transform ankle = p.world[d][plant.leg % 2 == 0 ? kLAnkle : kRAnkle];
-      const Vec3 lock =
-          plant.sole + (0.5 * s.foot_length()) * Vec3{det_cos(plant.yaw), det_sin(plant.yaw), 0.0};
-      EXPECT_LT(distance(ankle.apply(toe_offset(s)), lock), 1e-9);
+      // The lock stays where the plant put it; the sole is where the foot's heading (pivoting
+      // on the lock) puts it.
+      EXPECT_LT(distance(ankle.apply(toe_offset(s)), plant.toe), 1e-9);
+      EXPECT_LT(
+          distance(f.sole + (0.5 * s.foot_length()) * Vec3{det_cos(f.yaw), det_sin(f.yaw), 0.0},
+                   plant.toe),
+          1e-9);
       if (p.heel_raise[plant.leg] == 0.0) {
-        EXPECT_LT(distance(ankle.apply(s.sole_centre_offset()), plant.sole), 1e-9);
+        EXPECT_LT(distance(ankle.apply(s.sole_centre_offset()), f.sole), 1e-9);
       }
       for (const Vec3& q : sole_points(s, ankle, 2, 2))
         EXPECT_LE(std::hypot(q.x - pile.x, q.y - pile.y), pile.radius);
@@ -324,10 +340,24 @@ TEST(Performance, ShotLengthFollowsThePlanAndRhythm) {
   r.beats_per_step = 2.0;
   const auto c = testing::plan_case(planner::LayoutKind::kGrid, 1);
   const Performance perf(c.layout.piles, c.plan.configurations, r);
-  const double steps = double(c.plan.configurations.size() - 1);
-  EXPECT_DOUBLE_EQ(perf.duration(), (2.0 + 2.0 * steps + 2.0) * 0.5);
+  // A step takes 2 beats (1 s); a jump whole beats, at least 2.
+  double beats = 0.0;
+  std::size_t jumping = 0;  // actions: one per stepping or jumping dancer
+  ASSERT_EQ(perf.transitions().size(), perf.steps());
+  for (const Transition& tr : perf.transitions()) {
+    const double length = tr.t_end - tr.t_begin;
+    if (tr.kind == planner::MoveKind::kStep) {
+      EXPECT_DOUBLE_EQ(length, 1.0);
+    } else {
+      EXPECT_GE(length, 1.0 - 1e-9);
+      EXPECT_NEAR(length / 0.5, std::round(length / 0.5), 1e-9);
+    }
+    beats += length / 0.5;
+    jumping += tr.kind == planner::MoveKind::kLionJump ? 2 : 1;
+  }
+  EXPECT_NEAR(perf.duration(), (2.0 + beats + 2.0) * 0.5, 1e-9);
   EXPECT_EQ(perf.frame_count(24.0), int(std::floor(perf.duration() * 24.0 + 1e-9)) + 1);
-  EXPECT_EQ(perf.actions().size(), perf.steps());
+  EXPECT_EQ(perf.actions().size(), jumping);
   for (const Action& a : perf.actions()) {
     EXPECT_LT(a.t_begin, a.t_lift);
     EXPECT_LT(a.t_lift, a.t_land);
@@ -439,12 +469,18 @@ TEST(Performance, RejectsBadInput) {
   const Piles piles = stance_piles(0.5);
   EXPECT_THROW(Performance(piles, {}), std::invalid_argument);
   EXPECT_THROW(Performance(piles, {{{0, 1, 2, 9}}}), std::invalid_argument);
-  // Two legs moved at once.
+  // No move: one leg of each dancer, three legs, no leg; and feet of both dancers on one pile.
   Piles more = piles;
   more.push_back({2.0, 0.25, 1.0});
   more.push_back({2.0, -0.25, 1.0});
-  EXPECT_THROW(Performance(more, {{{0, 1, 2, 3}}, {{4, 5, 2, 3}}}), std::invalid_argument);
+  more.push_back({2.6, 0.0, 1.0});
+  EXPECT_THROW(Performance(more, {{{0, 1, 2, 3}}, {{4, 1, 5, 3}}}), std::invalid_argument);
+  EXPECT_THROW(Performance(more, {{{0, 1, 2, 3}}, {{4, 5, 6, 3}}}), std::invalid_argument);
   EXPECT_THROW(Performance(more, {{{0, 1, 2, 3}}, {{0, 1, 2, 3}}}), std::invalid_argument);
+  EXPECT_THROW(Performance(more, {{{0, 1, 0, 3}}}), std::invalid_argument);
+  // A dancer's jump and the lion's jump are moves.
+  EXPECT_NO_THROW(Performance(more, {{{0, 1, 2, 3}}, {{4, 5, 2, 3}}}));
+  EXPECT_NO_THROW(Performance(more, {{{0, 1, 2, 3}}, {{4, 5, 0, 1}}}));
 }
 
 }  // namespace
