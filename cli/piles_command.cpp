@@ -64,10 +64,7 @@ int run_piles(const PilesArgs& args) {
   if (!tall) return bad_input("--tall must be a whole number >= 0, got '" + args.tall + "'");
   options.tall = *tall;
 
-  planner::Limits input_limits = shot::PlannerInput{}.limits;
-  // No stance 1.2 m or more apart keeps the tail dancer's hands on the belt under the
-  // performers' grip (L7, planner/troupe.h): a real set is checked and written with it off.
-  if (real) input_limits.grip = planner::GripReach();
+  const planner::Limits input_limits = shot::PlannerInput{}.limits;
   planner::Layout layout;
   try {
     // Checked with the limits the written shot plans with: what it writes, it can cross.
@@ -100,9 +97,6 @@ int run_piles(const PilesArgs& args) {
   for (std::size_t i = 0; i < layout.raised.size(); ++i)
     raised += (i ? ", " : " (") + std::to_string(layout.raised[i]) +
               (i + 1 == layout.raised.size() ? ")" : "");
-  if (real)
-    std::cerr << "liondance piles: note: the grip (L7) is off in this file: at real spacing no "
-                 "stance keeps the tail dancer's hands on the head dancer's belt\n";
   std::cout << fmt::format("{}: {} layout{}, {} piles, seed {}, {} raised poles{}\n", args.output,
                            planner::layout_name(options.kind), real ? " (real spacing)" : "",
                            layout.piles.size(), options.seed, layout.raised.size(), raised);

@@ -11,7 +11,7 @@ namespace liondance::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kLeanSteps = 300;  // the lean scan: 0.25 degrees at a 75 degree maximum
+constexpr int kLeanSteps = 300;  // the lean scan: 0.3 degrees at a 90 degree maximum
 
 double clamp_to(double x, double lo, double hi) {
   return std::min(std::max(x, lo), hi);
@@ -35,8 +35,11 @@ struct HipChoice {
 HipChoice choose_hip(double dx, double up, Shoulder s, double r, double lo, double hi,
                      double rest) {
   const double centre = up - s.up;  // hip height putting the shoulder level with the grip
-  if (std::abs(dx) <= r) {
-    const double w = std::sqrt(r * r - dx * dx);
+  // A micrometre of slack: the table's edge (where the head dancer's sit-back puts the belt)
+  // must hold despite rounding.
+  constexpr double kSlack = 1e-6;
+  if (std::abs(dx) <= r + kSlack) {
+    const double w = std::sqrt(std::max(0.0, r * r - dx * dx)) + kSlack;
     const double band_lo = std::max(lo, centre - w), band_hi = std::min(hi, centre + w);
     if (band_lo <= band_hi) return {clamp_to(rest, band_lo, band_hi), 0.0};
   }
@@ -130,6 +133,7 @@ GripReach::GripReach(const Troupe& t) {
   static std::mutex mutex;
   static std::vector<std::pair<Troupe, std::shared_ptr<const std::vector<Entry>>>> built;
   const std::lock_guard<std::mutex> lock(mutex);
+  sit_back_ = t.head_sit_back * t.head.scale();
   for (const auto& [troupe, table] : built)
     if (troupe == t) {
       table_ = table;
@@ -166,7 +170,14 @@ double GripReach::max_separation(double dz) const {
   const std::vector<Entry>& t = *table_;
   const double x = (clamp_to(dz, kDzMin, kDzMax) - kDzMin) / kDzStep;
   const std::size_t i = std::min(std::size_t(x), t.size() - 2);
-  return std::min(t[i].max, t[i + 1].max);
+  const double upright = std::min(t[i].max, t[i + 1].max);
+  return upright < min_separation(dz) ? upright : upright + sit_back_;
+}
+
+double GripReach::sit_back(double separation, double dz) const {
+  if (!table_) return 0.0;
+  const double upright = max_separation(dz) - sit_back_;
+  return clamp_to(separation - upright, 0.0, sit_back_);
 }
 
 double GripReach::min_separation(double dz) const {

@@ -52,13 +52,18 @@ struct Troupe {
   double crouch = 0.60;
   double head_crouch = 0.80;
   double stand = 0.97;
-  // The tail dancer's trunk forward of vertical (hips and spine together), radians: a deep bow.
-  double lean_max = 1.309;  // 75 degrees
+  // The tail dancer's trunk forward of vertical (hips and spine together), radians: the flat
+  // back of the lion's body.
+  double lean_max = 1.5708;  // 90 degrees
   // The hand holds at most this share of the straight arm's reach from the shoulder.
-  double reach = 0.94;
+  double reach = 0.98;
   // The grip on the back of the head dancer's belt: behind its hips and above them (x scale).
   double grip_back = 0.12;
   double grip_up = 0.12;
+  // How far the head dancer may sit its hips back over its heels, towards the tail dancer,
+  // leaning its trunk forward to balance the lion head (x scale): it gives the grip that much
+  // more room, and the animator sits it back only as far as the grip needs (GripReach::sit_back).
+  double head_sit_back = 0.15;
   // The lion's body cloth from the back of the head to the tail dancer's hips: the dancers'
   // feet midpoints can never stand further apart than this less the head's overhang.
   double costume_length = 2.2;
@@ -97,10 +102,16 @@ class GripReach {
 
   bool enabled() const { return table_ != nullptr; }
   // Empty (max < min, -infinity and +infinity) where no distance works; [-inf, +inf] when
-  // disabled. Sampled every kDzStep; between samples the narrower neighbour holds.
+  // disabled. Sampled every kDzStep; between samples the narrower neighbour holds. The maximum
+  // counts the head dancer sitting back by up to Troupe::head_sit_back.
   double max_separation(double dz) const;
   double min_separation(double dz) const;
   bool holds(double separation, double dz) const;
+  // How far the head dancer's hips sit back (towards the tail dancer, metres) at this
+  // separation and dz: 0 while the tail dancer holds the belt without it, then as much as the
+  // separation goes past that, up to Troupe::head_sit_back. The animator poses the head dancer
+  // with it; the belt is then that much nearer the tail dancer.
+  double sit_back(double separation, double dz) const;
 
   static constexpr double kDzMin = -3.5;  // metres; beyond the ends the end value holds
   static constexpr double kDzMax = 3.5;
@@ -109,9 +120,10 @@ class GripReach {
  private:
   struct Entry {
     double min;
-    double max;
+    double max;  // with the head dancer's hips over its feet
   };
   std::shared_ptr<const std::vector<Entry>> table_;
+  double sit_back_ = 0.0;  // the most the head dancer sits back
 };
 
 // The band of hip heights above their plates the grip table assumes for each dancer, metres;

@@ -12,9 +12,11 @@ namespace lp = liondance::planner;
 namespace {
 
 // Whether the tail dancer holds the belt of a head dancer whose hips stand `head_hip` above its
-// plates, the feet midpoints `separation` apart and the head dancer's plates dz higher.
+// plates, the feet midpoints `separation` apart and the head dancer's plates dz higher, the head
+// dancer sitting back as the table says.
 bool holds(const lp::Troupe& t, double separation, double dz, double head_hip) {
-  const double ahead = separation - t.grip_back * t.head.scale();
+  const double sit_back = lp::GripReach(t).sit_back(separation, dz);
+  const double ahead = separation - t.grip_back * t.head.scale() - sit_back;
   const double up = dz + head_hip + t.grip_up * t.head.scale();
   const lp::GripPose p = lp::hold_grip(t, ahead, up, lp::hip_low(t, 1), lp::hip_high(t, 1), 0.8);
   return p.gap == 0.0;
@@ -68,7 +70,7 @@ TEST(Troupe, TheReachIsWidestOnLevelPlates) {
   const lp::Troupe t;
   const lp::GripReach grip(t);
   const double level = grip.max_separation(0.0);
-  const double longest = t.grip_back + t.tail.trunk() + t.tail.arm();
+  const double longest = t.grip_back + t.head_sit_back + t.tail.trunk() + t.tail.arm();
   EXPECT_GT(level, 1.0);
   EXPECT_LT(level, longest);
   EXPECT_LT(grip.max_separation(0.6), level);
@@ -83,6 +85,19 @@ TEST(Troupe, ATallerTailDancerReachesFurther) {
   const double base = lp::GripReach(t).max_separation(0.0);
   t.tail.height = 1.9;
   EXPECT_GT(lp::GripReach(t).max_separation(0.0), base + 0.05);
+}
+
+// The head dancer sits back only once the tail dancer cannot hold the belt without it, and then
+// by what the separation asks, never beyond its limit.
+TEST(Troupe, TheHeadDancerSitsBackOnlyAsFarAsTheGripNeeds) {
+  const lp::Troupe t;
+  const lp::GripReach grip(t);
+  const double widest = grip.max_separation(0.0);
+  EXPECT_EQ(grip.sit_back(0.8, 0.0), 0.0);
+  EXPECT_EQ(grip.sit_back(widest - t.head_sit_back, 0.0), 0.0);
+  EXPECT_NEAR(grip.sit_back(widest - 0.05, 0.0), t.head_sit_back - 0.05, 1e-9);
+  EXPECT_NEAR(grip.sit_back(widest, 0.0), t.head_sit_back, 1e-9);
+  EXPECT_NEAR(grip.sit_back(widest + 1.0, 0.0), t.head_sit_back, 1e-9);
 }
 
 TEST(Troupe, HoldGripLeansOnlyAsFarAsItMust) {
