@@ -507,11 +507,16 @@ Shot load_shot(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ShotError(file, "", 0, std::string("cannot open the shot file: ") + std::strerror(errno));
-  // Read at most one byte past the limit, so that an endless device cannot hold the reader.
-  std::string contents(kMaxShotFileBytes + 1, '\0');
-  in.read(contents.data(), std::streamsize(contents.size()));
+  // Read at most one byte past the limit, so that an endless device cannot hold the reader;
+  // in chunks, so that a small file costs a small buffer.
+  std::string contents;
+  char chunk[65536];
+  while (contents.size() <= kMaxShotFileBytes && in) {
+    const std::size_t want = std::min(sizeof chunk, kMaxShotFileBytes + 1 - contents.size());
+    in.read(chunk, std::streamsize(want));
+    contents.append(chunk, std::size_t(in.gcount()));
+  }
   if (in.bad()) throw ShotError(file, "", 0, "cannot read the shot file");
-  contents.resize(std::size_t(in.gcount()));
   if (contents.size() > kMaxShotFileBytes)
     throw ShotError(file, "", 0,
                     "the shot file is larger than " + std::to_string(kMaxShotFileBytes) +
