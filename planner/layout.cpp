@@ -280,10 +280,11 @@ void raise_tall(Layout& layout, const Limits& limits, Plan plan, int tall, bool 
   }
 }
 
-Draft draft(LayoutKind kind, LayoutSpacing spacing, int n, Rng& rng) {
+Draft draft(LayoutKind kind, LayoutSpacing spacing, int n, Rng& rng, const Limits& limits) {
   switch (kind) {
     case LayoutKind::kCompetition:
-      return spacing == LayoutSpacing::kReal ? competition_real(n, rng) : competition_close(n, rng);
+      return spacing == LayoutSpacing::kReal ? competition_real(n, rng, limits)
+                                             : competition_close(n, rng);
     case LayoutKind::kGrid:
       return grid(n, rng);
     case LayoutKind::kQuincunx:
@@ -319,7 +320,7 @@ Layout generate_layout(const LayoutOptions& options, const Limits& limits) {
   std::optional<Layout> best_tall;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     Rng rng(attempt_seed(kind, options.spacing, options.seed, attempt));
-    Draft d = draft(kind, options.spacing, n, rng);
+    Draft d = draft(kind, options.spacing, n, rng, limits);
     if (int(d.piles.size()) != n) {
       why = "the attempt drew no field of " + std::to_string(n) + " poles";
       continue;
@@ -332,20 +333,30 @@ Layout generate_layout(const LayoutOptions& options, const Limits& limits) {
       why = "the generated field's poles were not 1.2-1.8 m from their nearest neighbours";
       continue;
     }
-    auto start = pick_stance(d.piles, limits, d.start_anchor, d.start_dir, {}, real);
+    // A designed route's own stances where the limits allow them, else the best near the ends.
+    auto designed = [&](const std::optional<Configuration>& q) {
+      return q && is_legal(d.piles, limits, *q) ? q : std::nullopt;
+    };
+    auto start = designed(d.start);
+    if (!start) start = pick_stance(d.piles, limits, d.start_anchor, d.start_dir, {}, real);
     if (!start) {
       why = "no legal start stance near the start end";
       continue;
     }
     std::vector<PileIndex> used(start->legs.begin(), start->legs.end());
-    auto goal = pick_stance(d.piles, limits, d.goal_anchor, d.goal_dir, used, real);
+    auto goal = designed(d.goal);
+    if (goal && std::any_of(goal->legs.begin(), goal->legs.end(), [&](PileIndex p) {
+          return std::find(used.begin(), used.end(), p) != used.end();
+        }))
+      goal.reset();
+    if (!goal) goal = pick_stance(d.piles, limits, d.goal_anchor, d.goal_dir, used, real);
     if (!goal) {
       why = "no legal goal stance near the goal end";
       continue;
     }
     std::optional<Plan> plan = solve(d.piles, limits, *start, *goal, !real, &why);
     if (!plan) continue;
-    Layout layout{std::move(d.piles), *start, *goal, {}};
+    Layout layout{std::move(d.piles), *start, *goal, {}, attempt};
     if (options.tall == 0) return layout;
     // A narrow lane may have no pole that can be raised without cutting it: try the next
     // attempt's field, keeping the one with the most raised poles.

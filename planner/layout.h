@@ -51,6 +51,7 @@ struct Layout {
   Configuration start;
   Configuration goal;
   std::vector<PileIndex> raised;  // the piles --tall made into obstacles
+  int attempt = 0;                // which attempt's field this is (0: the first drawn)
 };
 
 // Throws std::invalid_argument for impossible options (a count outside the layout's range, real

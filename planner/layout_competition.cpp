@@ -65,54 +65,79 @@ Draft competition_close(int n, Rng& rng) {
 
 namespace {
 
-// Real sets: the profile's top, then the tall poles' (the competition range).
+// Real sets: the route, one pole of each row, every one within the grip's reach of the next.
+constexpr double kRouteStepMin = 1.24;  // the real 1.2 m and the row-mates' placement jitter
+constexpr double kRouteStepMax = 1.38;
+constexpr double kGripSpare = 0.04;  // reach the grip keeps in hand on every route jump
+// The profile's largest rise or fall between route poles, before the jitter.
+constexpr double kRouteRise = 0.20;
+constexpr double kHeightJitter = 0.02;
+constexpr double kMateJitter = 0.02;  // placement, each way
+constexpr double kRealLow = 0.8;
 constexpr double kRealProfileTop = 2.5;
+constexpr double kRealMateTop = 2.6;
 constexpr double kRealTallTop = 3.0;
-// The lion stands on plates at most this far apart (max_separation), so these are the poles a
-// tall pole is climbed from and left for.
-constexpr double kRealStanceReach = 1.6;
+// A tall pole stands this much above every other pole within kNearby of it.
+constexpr double kTallAbove = 0.25;
+constexpr double kNearby = 1.6;
 
-// The tall poles of a real set: the highest poles away from the ends (at least three rows
-// apart) rise to what one jump up from their highest neighbour before them reaches (0.55 m,
-// under max_jump_up) and one jump down to their highest neighbour after them (1.15 m, under
-// max_jump_down), at most 3.0 m; one is kept only if it then stands 0.25 m above every
-// neighbour. How many were raised.
-int raise_summits(Piles& piles, const std::vector<int>& row_of, int count) {
-  const int rows = row_of.back() + 1;
-  std::vector<std::size_t> order;
-  for (std::size_t p = 0; p < piles.size(); ++p)
-    if (row_of[p] >= 2 && row_of[p] < rows - 2) order.push_back(p);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return piles[a].height > piles[b].height; });
-  std::vector<int> raised_rows;
-  for (std::size_t p : order) {
-    if (int(raised_rows.size()) == count) break;
-    if (std::any_of(raised_rows.begin(), raised_rows.end(),
-                    [&](int r) { return std::abs(r - row_of[p]) < 3; }))
-      continue;
-    double before = -1.0, after = -1.0, highest = 0.0;
-    for (std::size_t q = 0; q < piles.size(); ++q) {
-      if (q == p || length(piles[q].ground() - piles[p].ground()) > kRealStanceReach) continue;
-      highest = std::max(highest, piles[q].height);
-      if (row_of[q] < row_of[p]) before = std::max(before, piles[q].height);
-      if (row_of[q] > row_of[p]) after = std::max(after, piles[q].height);
-    }
-    if (before < 0.0 || after < 0.0) continue;
-    const double h = std::min({kRealTallTop, before + 0.55, after + 1.15});
-    if (h < highest + 0.25 || h < piles[p].height) continue;
-    piles[p].height = h;
-    raised_rows.push_back(row_of[p]);
+// What a route jump may ask of the lion: the grip (the performers' own when the limits have
+// none), the jumps, the separation.
+class RouteReach {
+ public:
+  explicit RouteReach(const Limits& limits)
+      : limits_(limits), grip_(limits.grip.enabled() ? limits.grip : GripReach(Troupe{})) {}
+
+  double shortest() const { return std::max(kRouteStepMin, limits_.min_separation); }
+  // The longest route jump onto a plate dz above the one before (-infinity: none), rounded down
+  // to the millimetre so that the last bits of the grip's table (libm) cannot move a pole.
+  double longest(double dz) const {
+    if (dz > limits_.max_jump_up || -dz > limits_.max_jump_down ||
+        grip_.min_separation(dz) > shortest())
+      return -std::numeric_limits<double>::infinity();
+    const double r = std::min({kRouteStepMax, grip_.max_separation(dz) - kGripSpare,
+                               limits_.max_jump, limits_.max_separation - kGripSpare});
+    return std::floor(r * 1000.0) / 1000.0;
   }
-  return int(raised_rows.size());
+  // The most a route pole may rise above its predecessor (down: fall below it), in centimetres
+  // as far as the shortest route jump still holds.
+  double most(bool down) const {
+    double best = 0.0;
+    for (int cm = 1; cm <= 400; ++cm) {
+      const double dz = cm / 100.0;
+      if (longest(down ? -dz : dz) < shortest()) break;
+      best = dz;
+    }
+    return best;
+  }
+
+ private:
+  const Limits& limits_;
+  GripReach grip_;
+};
+
+// A tall pole of the route at row k: as high as one route jump up from the row before and one
+// down to the row after allow, at most 3.0 m, if that stands kTallAbove over both.
+bool raise_summit(std::vector<double>& h, int k, double up, double down) {
+  const double top = std::min({kRealTallTop, h[k - 1] + up, h[k + 1] + down});
+  if (top < std::max(h[k - 1], h[k + 1]) + kTallAbove || top <= h[k]) return false;
+  h[k] = top;
+  return true;
 }
 
 }  // namespace
 
-// Real competition spacing: rows of 1-3 poles across the lane; every pole's nearest neighbour
-// 1.25-1.6 m away, so a dancer's two feet share a plate and the lion moves by jumps.
-Draft competition_real(int n, Rng& rng) {
-  // Row widths: the two rows at each end hold one pole (the lion stands straight along the lane
-  // there), the middle rows 1, 2 or 3, drawn until the count is reached.
+// Real competition spacing (docs/layouts.md, competition, real): rows of 1-3 poles across the
+// lane; the route takes one pole of each row, 1.24-1.38 m from the next and within the grip's
+// reach of it, so that the lion crosses in lion's jumps, the tail dancer landing where the head
+// dancer stood. The row-mates stand 1.45-1.70 m to the side, out of the grip's reach.
+Draft competition_real(int n, Rng& rng, const Limits& limits) {
+  const RouteReach reach(limits);
+  if (reach.longest(0.0) < reach.shortest()) return {};
+
+  // Row widths: the two rows at each end hold one pole (the lion stands there in line with the
+  // lane), the middle rows 1, 2 or 3, drawn until the count is reached. `first[i]`: the k of
+  // row i's first pole, its poles at k = first .. first + width - 1 across, the route at k = 0.
   std::vector<int> width{1, 1};
   for (int left = n - 4; left > 0;) {
     const double u = rng.uniform();
@@ -122,60 +147,143 @@ Draft competition_real(int n, Rng& rng) {
   }
   width.insert(width.end(), {1, 1});
   const int m = int(width.size());
+  std::vector<int> first(m);
+  for (int i = 0; i < m; ++i)
+    first[i] = width[i] == 1 ? 0 : width[i] == 3 ? -1 : -rng.below(2);
+  const double across = rng.uniform(1.45, 1.70);
 
-  const double across = rng.uniform(1.30, 1.60);  // poles of a row apart
-  auto offset = [&](int row, int j) { return (j - 0.5 * (width[row] - 1)) * across; };
-  // The centre line winds gently (<= 0.15 m sideways per metre along), so that neighbouring
-  // rows' poles never come closer than the gap drawn for them.
-  const double wind_k = 2.0 * kPi / rng.uniform(8.0, 14.0);
-  const double wind_amp = std::min(rng.uniform(0.3, 0.9), 0.15 / wind_k);
-  const double wind_phase = rng.uniform(0.0, 2.0 * kPi);
-  auto centre_y = [&](double x) { return wind_amp * det_sin(wind_k * x + wind_phase); };
-
-  // Rows along x: the nearest pair of poles of two neighbouring rows stands `gap` apart, the
-  // gap drawn per pair of rows; the row's x follows from the poles' sideways offsets.
-  std::vector<double> xs(m, 0.0), cs(m, centre_y(0.0));
-  for (int i = 1; i < m; ++i) {
-    const double gap = rng.uniform(1.25, 1.50);
-    double x = xs[i - 1] + gap;
-    for (int pass = 0; pass < 2; ++pass) {
-      const double c = centre_y(x);
-      double sideways = std::numeric_limits<double>::infinity();
-      for (int a = 0; a < width[i - 1]; ++a)
-        for (int b = 0; b < width[i]; ++b)
-          sideways = std::min(sideways, std::abs(c + offset(i, b) - cs[i - 1] - offset(i - 1, a)));
-      x = xs[i - 1] + std::sqrt(std::max(gap * gap - sideways * sideways, 0.8 * 0.8));
-    }
-    xs[i] = x;
-    cs[i] = centre_y(x);
-  }
-  const double length = xs[m - 1];
-
-  // Heights: a profile along the lane that rises and falls (a long wave and a gentler short
-  // one) within 0.8-2.5 m, at most 0.34 m per metre between poles up to 2 m apart: plates the
-  // lion stands across (<= 1.6 m) differ by at most 0.58 m with the jitter, within a jump up.
-  // Then one or two tall poles (above).
-  const double k1 = 2.0 * kPi / std::max(6.0, rng.uniform(0.6, 1.1) * length);
+  // The route's heights: a profile along it that rises and falls (a long wave and a gentler
+  // short one), scaled to as much relief as 0.8-2.5 m allows with at most kRouteRise between
+  // neighbours, at a random base, +-jitter.
+  const double nominal = 0.5 * (kRouteStepMin + kRouteStepMax);
+  const double k1 = 2.0 * kPi / std::max(6.0, rng.uniform(0.6, 1.1) * (m - 1) * nominal);
   const double k2 = 2.0 * kPi / rng.uniform(5.0, 8.0);
   const double p1 = rng.uniform(0.0, 2.0 * kPi), p2 = rng.uniform(0.0, 2.0 * kPi);
-  Draft d;
-  std::vector<double> profile;
-  std::vector<int> row_of;
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < width[i]; ++j) {
-      const double x = xs[i] + rng.uniform(-0.02, 0.02);
-      const double y = cs[i] + offset(i, j) + rng.uniform(-0.02, 0.02);
-      d.piles.push_back(plate(x, y, 0.0));
-      profile.push_back(0.85 * det_sin(k1 * xs[i] + p1) + 0.15 * det_sin(k2 * xs[i] + p2));
-      row_of.push_back(i);
-    }
-  fit_heights(d.piles, profile, rng, 0.8, kRealProfileTop, 0.34, 0.02, 2.0);
-  if (raise_summits(d.piles, row_of, 1 + rng.below(2)) == 0) return {};  // no tall pole
+  std::vector<double> f(m);
+  double f_min = std::numeric_limits<double>::infinity(), f_max = -f_min, rise = 0.0;
+  for (int i = 0; i < m; ++i) {
+    const double s = i * nominal;
+    f[i] = 0.85 * det_sin(k1 * s + p1) + 0.15 * det_sin(k2 * s + p2);
+    f_min = std::min(f_min, f[i]);
+    f_max = std::max(f_max, f[i]);
+    if (i > 0) rise = std::max(rise, std::abs(f[i] - f[i - 1]));
+  }
+  const double span = kRealProfileTop - kRealLow - 2.0 * kHeightJitter;
+  double scale = f_max > f_min ? span / (f_max - f_min) : 0.0;
+  if (rise > 0.0) scale = std::min(scale, kRouteRise / rise);
+  const double base = rng.uniform(kRealLow + kHeightJitter,
+                                  kRealProfileTop - kHeightJitter - scale * (f_max - f_min));
+  std::vector<double> profile(m), h(m);
+  for (int i = 0; i < m; ++i) {
+    profile[i] = base + scale * (f[i] - f_min);
+    h[i] = profile[i] + rng.uniform(-kHeightJitter, kHeightJitter);
+  }
 
-  d.start_anchor = {0.5 * (xs[0] + xs[1]), 0.5 * (cs[0] + cs[1])};
-  d.start_dir = unit(Vec2{xs[1] - xs[0], cs[1] - cs[0]});
-  d.goal_anchor = {0.5 * (xs[m - 2] + xs[m - 1]), 0.5 * (cs[m - 2] + cs[m - 1])};
-  d.goal_dir = unit(Vec2{xs[m - 1] - xs[m - 2], cs[m - 1] - cs[m - 2]});
+  // One or two tall poles: the first on the route at its highest row away from the ends (two
+  // rows in), the second either another on the route (three rows or more from the first) or
+  // beside it, a row-mate the route goes round.
+  const int tall = 1 + rng.below(2);
+  const bool beside = tall == 2 && rng.below(2) == 1;
+  std::vector<int> rows;
+  for (int i = 2; i < m - 2; ++i)
+    rows.push_back(i);
+  std::stable_sort(rows.begin(), rows.end(), [&](int a, int b) { return h[a] > h[b]; });
+  const double up = reach.most(false), down = reach.most(true);
+  std::vector<int> summits;
+  for (int k : rows) {
+    if (int(summits.size()) == (beside ? 1 : tall)) break;
+    if (std::any_of(summits.begin(), summits.end(), [&](int s) { return std::abs(s - k) < 3; }))
+      continue;
+    if (raise_summit(h, k, up, down)) summits.push_back(k);
+  }
+  if (summits.empty()) return {};
+
+  // The route along x, winding gently sideways (at most 0.2 m per metre along, so a row's
+  // poles never come nearer the next row's than the route jump between them): each jump as
+  // long as drawn within what the grip holds at its height step, exactly.
+  const double wind_k = 2.0 * kPi / rng.uniform(8.0, 14.0);
+  const double wind_amp = std::min(rng.uniform(0.3, 1.2), 0.2 / wind_k);
+  const double wind_phase = rng.uniform(0.0, 2.0 * kPi);
+  auto centre_y = [&](double x) { return wind_amp * det_sin(wind_k * x + wind_phase); };
+  std::vector<double> xs(m, 0.0), ys(m, centre_y(0.0));
+  for (int i = 1; i < m; ++i) {
+    const double lo = reach.shortest(), hi = reach.longest(h[i] - h[i - 1]);
+    if (hi < lo) return {};
+    const double r = rng.uniform(lo, hi);
+    double x = xs[i - 1] + r, y = centre_y(x);
+    for (int pass = 0; pass < 3; ++pass) {
+      y = centre_y(x);
+      x = xs[i - 1] + std::sqrt(std::max(r * r - (y - ys[i - 1]) * (y - ys[i - 1]), 0.0));
+    }
+    xs[i] = x;
+    ys[i] = y;
+  }
+
+  // The poles, row by row across (k ascending); the row-mates' heights lean across the lane
+  // (a tilt that changes slowly along it) and stay below any tall pole near them.
+  const double tilt_amp = rng.uniform(0.0, 0.15);
+  const double tilt_k = 2.0 * kPi / rng.uniform(6.0, 12.0),
+               tilt_phase = rng.uniform(0.0, 2.0 * kPi);
+  Draft d;
+  std::vector<PileIndex> route(m);
+  std::vector<std::pair<int, PileIndex>> mates;  // (row, pile)
+  for (int i = 0; i < m; ++i)
+    for (int k = first[i]; k < first[i] + width[i]; ++k) {
+      if (k == 0) {
+        route[i] = PileIndex(d.piles.size());
+        d.piles.push_back(plate(xs[i], ys[i], h[i]));
+        continue;
+      }
+      const double tilt = tilt_amp * det_sin(tilt_k * xs[i] + tilt_phase);
+      const double height = profile[i] + tilt * k * across + rng.uniform(-0.03, 0.03);
+      mates.push_back({i, PileIndex(d.piles.size())});
+      d.piles.push_back(plate(xs[i] + rng.uniform(-kMateJitter, kMateJitter),
+                              ys[i] + k * across + rng.uniform(-kMateJitter, kMateJitter),
+                              std::clamp(height, kRealLow, kRealMateTop)));
+    }
+  std::vector<PileIndex> towers;
+  for (int s : summits)
+    towers.push_back(route[s]);
+  auto lower_beside = [&](PileIndex t) {
+    for (auto [row, p] : mates)
+      if (p != t && length(d.piles[p].ground() - d.piles[t].ground()) <= kNearby)
+        d.piles[p].height =
+            std::max(kRealLow, std::min(d.piles[p].height, d.piles[t].height - kTallAbove - 0.05));
+  };
+  for (PileIndex t : towers)
+    lower_beside(t);
+
+  // A tall row-mate beside the route: a middle row's, not next to a summit, raised 0.5-0.9 m
+  // above every pole near it, at most 3.0 m.
+  if (tall == 2 && (beside || summits.size() < 2)) {
+    std::vector<PileIndex> candidates;
+    for (auto [row, p] : mates)
+      if (row >= 2 && row < m - 2 && std::none_of(summits.begin(), summits.end(), [&](int s) {
+            return std::abs(s - row) < 2;
+          }))
+        candidates.push_back(p);
+    if (!candidates.empty()) {
+      const PileIndex t = candidates[rng.below(int(candidates.size()))];
+      double top = 0.0;
+      for (PileIndex q = 0; q < d.piles.size(); ++q)
+        if (q != t && length(d.piles[q].ground() - d.piles[t].ground()) <= kNearby)
+          top = std::max(top, d.piles[q].height);
+      const double raised = std::min(kRealTallTop, top + rng.uniform(0.5, 0.9));
+      if (raised >= top + kTallAbove && raised > d.piles[t].height) {
+        d.piles[t].height = raised;
+        lower_beside(t);
+      }
+    }
+  }
+
+  // The lion at the ends: the tail dancer on the first route pole, the head dancer on the
+  // second, each with both feet on its plate; the same on the last two.
+  d.start = Configuration{{route[1], route[1], route[0], route[0]}};
+  d.goal = Configuration{{route[m - 1], route[m - 1], route[m - 2], route[m - 2]}};
+  d.start_anchor = {0.5 * (xs[0] + xs[1]), 0.5 * (ys[0] + ys[1])};
+  d.start_dir = unit(Vec2{xs[1] - xs[0], ys[1] - ys[0]});
+  d.goal_anchor = {0.5 * (xs[m - 2] + xs[m - 1]), 0.5 * (ys[m - 2] + ys[m - 1])};
+  d.goal_dir = unit(Vec2{xs[m - 1] - xs[m - 2], ys[m - 1] - ys[m - 2]});
   return d;
 }
 

@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "core/det_math.h"
+#include "planner/configuration.h"
+#include "planner/limits.h"
 #include "planner/pile.h"
 
 namespace liondance::planner::layout_detail {
@@ -132,6 +135,9 @@ struct Draft {
   Piles piles;
   Vec2 start_anchor, start_dir;  // where the start stance's centre should be, and its facing
   Vec2 goal_anchor, goal_dir;
+  // A kind that designs its route (real competition sets) names its stances; the others leave
+  // them to pick_stance near the anchors.
+  std::optional<Configuration> start, goal;
 };
 
 inline Pile plate(double x, double y, double h) {
@@ -144,9 +150,10 @@ inline Vec2 unit(Vec2 v) {
 }
 
 // The kinds (planner/layout_competition.cpp, planner/layout_fields.cpp). An empty draft when
-// this attempt's random choices gave no field.
+// this attempt's random choices gave no field. A real set's route is laid out for `limits`
+// (its jumps, its separation, its grip: the performers' when the limits have none).
 Draft competition_close(int n, Rng& rng);
-Draft competition_real(int n, Rng& rng);
+Draft competition_real(int n, Rng& rng, const Limits& limits);
 Draft grid(int n, Rng& rng);
 Draft quincunx(int n, Rng& rng);
 Draft random_field(int n, Rng& rng);
