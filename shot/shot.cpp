@@ -324,6 +324,7 @@ class Reader : public detail::FieldReader {
         {"max_jump_up", &planner::Limits::max_jump_up},
         {"max_jump_down", &planner::Limits::max_jump_down},
         {"shared_plate_radius", &planner::Limits::shared_plate_radius},
+        {"lion_jump_lag", &planner::Limits::lion_jump_lag},
     };
     std::vector<std::string_view> known;
     for (const Field& f : kFields)
@@ -362,6 +363,9 @@ class Reader : public detail::FieldReader {
     };
     ordered("min_spread", "max_spread", limits.min_spread, limits.max_spread);
     ordered("min_separation", "max_separation", limits.min_separation, limits.max_separation);
+    if (limits.lion_jump_lag > 1.0)  // a share of the flight
+      report(pointer_append(pointer, "lion_jump_lag"), v.find("lion_jump_lag")->line,
+             "expected a share of the flight in [0, 1], got " + number_text(limits.lion_jump_lag));
     return limits;
   }
 
@@ -373,6 +377,8 @@ class Reader : public detail::FieldReader {
     };
     static constexpr Field kFields[] = {
         {"step", &planner::CostWeights::step},
+        {"jump", &planner::CostWeights::jump},
+        {"lion_jump", &planner::CostWeights::lion_jump},
         {"distance", &planner::CostWeights::distance},
         {"climb", &planner::CostWeights::climb},
         {"posture", &planner::CostWeights::posture},
@@ -602,7 +608,8 @@ std::string planner_input_json(const PlannerInput& input) {
   for (const auto& [name, value] :
        {std::pair{"max_jump", l.max_jump}, std::pair{"max_jump_up", l.max_jump_up},
         std::pair{"max_jump_down", l.max_jump_down},
-        std::pair{"shared_plate_radius", l.shared_plate_radius}}) {
+        std::pair{"shared_plate_radius", l.shared_plate_radius},
+        std::pair{"lion_jump_lag", l.lion_jump_lag}}) {
     out += ",\n      \"";
     out += name;
     out += "\": ";
@@ -617,6 +624,8 @@ std::string planner_input_json(const PlannerInput& input) {
 
   const planner::CostWeights& c = input.costs;
   const std::pair<const char*, double> costs[] = {{"step", c.step},
+                                                  {"jump", c.jump},
+                                                  {"lion_jump", c.lion_jump},
                                                   {"distance", c.distance},
                                                   {"climb", c.climb},
                                                   {"posture", c.posture},

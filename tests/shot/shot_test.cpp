@@ -112,7 +112,8 @@ TEST(ParseShot, ReadsEveryLimitAndCost) {
                "max_separation": 1.5, "max_swing_lift": 0.35, "max_jump": 1.7,
                "max_jump_up": 0.45, "max_jump_down": 0.9, "shared_plate_radius": 0.0,
                "grip": false},
-    "costs": {"step": 0.2, "distance": 2.0, "climb": 0.0, "posture": 0.3, "connection": 0.0})");
+    "costs": {"step": 0.2, "jump": 1.5, "lion_jump": 2.5, "distance": 2.0, "climb": 0.0,
+              "posture": 0.3, "connection": 0.0})");
   PlannerInput in = parse_shot(text, "t.json").planner;
   EXPECT_EQ(in.goal, (planner::Configuration{{0, 1, 2, 3}}));
   EXPECT_DOUBLE_EQ(in.limits.max_step, 1.1);
@@ -130,6 +131,8 @@ TEST(ParseShot, ReadsEveryLimitAndCost) {
   EXPECT_EQ(in.limits.shared_plate_radius, 0.0);
   EXPECT_FALSE(in.limits.grip.enabled());
   EXPECT_DOUBLE_EQ(in.costs.step, 0.2);
+  EXPECT_DOUBLE_EQ(in.costs.jump, 1.5);
+  EXPECT_DOUBLE_EQ(in.costs.lion_jump, 2.5);
   EXPECT_DOUBLE_EQ(in.costs.distance, 2.0);
   EXPECT_DOUBLE_EQ(in.costs.climb, 0.0);
   EXPECT_DOUBLE_EQ(in.costs.posture, 0.3);
@@ -522,6 +525,8 @@ TEST(ShotErrors, LimitsAndCosts) {
   EXPECT_SHOT_ERROR(with(R"(    "limits": {"shared_plate_radius": "big"})"),
                     "/lion/limits/shared_plate_radius", 11);
   EXPECT_SHOT_ERROR(with(R"(    "limits": {"grip": 1})"), "/lion/limits/grip", 11);
+  EXPECT_SHOT_ERROR(with(R"(    "limits": {"lion_jump_lag": 1.5})"), "/lion/limits/lion_jump_lag",
+                    11);
   EXPECT_TRUE(std::isinf(parse_shot(with(R"(    "limits": {"max_swing_lift": null})"), "t")
                              .planner.limits.max_swing_lift));
   EXPECT_SHOT_ERROR(with(R"(    "costs": {"step": 0.1,
@@ -744,6 +749,8 @@ TEST(PlannerInputJson, RoundTripsWithinAMillimetre) {
   in.limits.min_spread = 0.123456789;
   in.limits.max_swing_lift = 0.4;
   in.limits.max_jump = 1.55;
+  in.limits.lion_jump_lag = 0.25;
+  in.costs.lion_jump = 1.75;
   in.limits.grip = planner::GripReach();
   in.costs.posture = 0.0001;
   in.costs.climb = 0.0;
@@ -765,6 +772,8 @@ TEST(PlannerInputJson, RoundTripsWithinAMillimetre) {
   EXPECT_NEAR(out.limits.max_swing_lift, 0.4, 1e-9);
   EXPECT_NEAR(out.limits.max_separation, planner::Limits{}.max_separation, 1e-9);
   EXPECT_NEAR(out.limits.max_jump, 1.55, 1e-9);
+  EXPECT_NEAR(out.limits.lion_jump_lag, 0.25, 1e-9);
+  EXPECT_EQ(out.costs.lion_jump, 1.75);
   EXPECT_FALSE(out.limits.grip.enabled());
   EXPECT_NEAR(out.costs.posture, 0.0001, 1e-12);
   EXPECT_EQ(out.costs.climb, 0.0);
