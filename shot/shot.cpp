@@ -177,7 +177,7 @@ class Reader : public detail::FieldReader {
                                              bool limits_read) const {
     if (!attempt([&] { expect(v, Kind::kObject, pointer); })) return std::nullopt;
     const std::size_t before = problem_count();
-    only(v, pointer, {"kind", "seed", "count", "tall"});
+    only(v, pointer, {"kind", "spacing", "seed", "count", "tall"});
     planner::LayoutOptions options;
     field(v, pointer, "kind", [&](const JsonValue& x, const std::string& at) {
       const std::string& name = string(x, at);
@@ -186,6 +186,12 @@ class Reader : public detail::FieldReader {
         fail(at, x.line,
              "unknown layout \"" + name + "\" (use competition, grid, quincunx or random)");
       options.kind = *k;
+    });
+    field(v, pointer, "spacing", [&](const JsonValue& x, const std::string& at) {
+      const std::string& name = string(x, at);
+      auto spacing = planner::spacing_from_name(name);
+      if (!spacing) fail(at, x.line, "unknown spacing \"" + name + "\" (use close or real)");
+      options.spacing = *spacing;
     });
     field(v, pointer, "seed", [&](const JsonValue& x, const std::string& at) {
       options.seed = std::uint64_t(integer_in(x, at, 0, 2147483647));

@@ -262,6 +262,8 @@ TEST(ShotErrors, ProblemsThatFollowFromAnotherAreNotReported) {
   EXPECT_EQ(e.problems().size(), 1u) << e.what();
   EXPECT_EQ(e.pointer(), "/lion/limits/max_step");
   // A bad layout field generates none either; the lion's own start is still read.
+  EXPECT_SHOT_ERROR(R"({"layout": {"kind": "competition", "spacing": "wide"}})", "/layout/spacing",
+                    1);
   e = error_of(R"({"layout": {"kind": "grid", "count": 0}, "lion": {"start": [0, 1, 2]}})");
   ASSERT_EQ(e.problems().size(), 2u) << e.what();
   EXPECT_EQ(e.problems()[0].pointer, "/layout/count");
