@@ -4,6 +4,7 @@ add_library(liondance_shot
   json_source.cpp
   look.cpp
   pile_overlaps.cpp
+  planner_input_json.cpp
   shot.cpp
 )
 add_library(liondance::shot ALIAS liondance_shot)
