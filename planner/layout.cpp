@@ -307,6 +307,9 @@ Layout generate_layout(const LayoutOptions& options, const Limits& limits) {
     throw std::invalid_argument(
         "layout competition: real spacing needs jumps (max_jump > 0): no step reaches the next "
         "pole");
+  if (real)
+    if (const std::string why_not = real_route_refusal(limits); !why_not.empty())
+      throw std::invalid_argument("layout competition: " + why_not);
   const LayoutSpec spec = layout_spec(kind, options.spacing);
   const int n = options.count == 0 ? spec.default_count : options.count;
   if (n < spec.min_count || n > spec.max_count)

@@ -20,8 +20,8 @@ std::optional<LayoutKind> layout_from_name(const std::string& name);
 
 // How far apart a competition set's poles stand. kClose: 0.56-0.75 m, a foot to each pole,
 // crossable in single steps (the paper's model); kReal: 1.2-1.8 m as at competitions, a
-// dancer's two feet on one plate, crossed only with jumps (Limits::max_jump). The other kinds
-// have close spacing only.
+// dancer's two feet on one plate, crossed only with jumps (Limits::max_jump) along a route laid
+// within the performers' grip (L7). The other kinds have close spacing only.
 enum class LayoutSpacing { kClose, kReal };
 
 const char* spacing_name(LayoutSpacing s);  // "close", "real"
@@ -55,7 +55,8 @@ struct Layout {
 };
 
 // Throws std::invalid_argument for impossible options (a count outside the layout's range, real
-// spacing for a kind other than competition or with jumps off) and std::runtime_error if no
+// spacing for a kind other than competition, with jumps off or with limits that hold no route
+// jump 1.25 m long) and std::runtime_error if no
 // solvable layout was found for this seed. The same options and limits give bitwise the same
 // layout on every machine.
 Layout generate_layout(const LayoutOptions& options, const Limits& limits = {});

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "planner/layout.h"
 #include "planner/layout_draft.h"
+#include "planner/text.h"
 
 namespace liondance::planner::layout_detail {
 
@@ -66,20 +68,23 @@ Draft competition_close(int n, Rng& rng) {
 namespace {
 
 // Real sets: the route, one pole of each row, every one within the grip's reach of the next.
-constexpr double kRouteStepMin = 1.24;  // the real 1.2 m and the row-mates' placement jitter
+constexpr double kRouteStepMin = 1.25;  // the real 1.2 m and the row-mates' placement jitter
 constexpr double kRouteStepMax = 1.38;
 constexpr double kGripSpare = 0.04;  // reach the grip keeps in hand on every route jump
-// The profile's largest rise or fall between route poles, before the jitter.
-constexpr double kRouteRise = 0.20;
+// The profile's largest rise and fall between route poles, before the jitter: the grip holds
+// the belt further with the head dancer below.
+constexpr double kRouteRise = 0.26;
+constexpr double kRouteFall = 0.42;
 constexpr double kHeightJitter = 0.02;
-constexpr double kMateJitter = 0.02;  // placement, each way
+constexpr double kMateJitter = 0.015;  // placement, each way
 constexpr double kRealLow = 0.8;
 constexpr double kRealProfileTop = 2.5;
+constexpr double kRealCrestLow = 2.0;  // the profile's crest at least, so a tall pole is tall
 constexpr double kRealMateTop = 2.6;
 constexpr double kRealTallTop = 3.0;
 // A tall pole stands this much above every other pole within kNearby of it.
 constexpr double kTallAbove = 0.25;
-constexpr double kNearby = 1.6;
+constexpr double kNearby = 1.8;  // every nearest neighbour (real spacing)
 
 // What a route jump may ask of the lion: the grip (the performers' own when the limits have
 // none), the jumps, the separation.
@@ -100,12 +105,13 @@ class RouteReach {
     return std::floor(r * 1000.0) / 1000.0;
   }
   // The most a route pole may rise above its predecessor (down: fall below it), in centimetres
-  // as far as the shortest route jump still holds.
+  // as far as the shortest route jump still holds half a centimetre further (the grip's table
+  // takes the lesser of its samples either side of a dz, so a rise of exactly `most` is safe).
   double most(bool down) const {
     double best = 0.0;
     for (int cm = 1; cm <= 400; ++cm) {
-      const double dz = cm / 100.0;
-      if (longest(down ? -dz : dz) < shortest()) break;
+      const double dz = cm / 100.0, beyond = dz + 0.005;
+      if (longest(down ? -beyond : beyond) < shortest()) break;
       best = dz;
     }
     return best;
@@ -115,6 +121,22 @@ class RouteReach {
   const Limits& limits_;
   GripReach grip_;
 };
+
+}  // namespace
+
+std::string real_route_refusal(const Limits& limits) {
+  const RouteReach reach(limits);
+  const double longest = reach.longest(0.0);
+  if (longest >= reach.shortest()) return {};
+  return format_text("real spacing needs route jumps of %.2f m between level plates, ",
+                     reach.shortest()) +
+         (std::isfinite(longest)
+              ? format_text("and these limits (grip less %.2f m, jumps, separation) allow %.3f m",
+                            kGripSpare, longest)
+              : std::string("and these limits allow none"));
+}
+
+namespace {
 
 // A tall pole of the route at row k: as high as one route jump up from the row before and one
 // down to the row after allow, at most 3.0 m, if that stands kTallAbove over both.
@@ -128,7 +150,7 @@ bool raise_summit(std::vector<double>& h, int k, double up, double down) {
 }  // namespace
 
 // Real competition spacing (docs/layouts.md, competition, real): rows of 1-3 poles across the
-// lane; the route takes one pole of each row, 1.24-1.38 m from the next and within the grip's
+// lane; the route takes one pole of each row, 1.25-1.38 m from the next and within the grip's
 // reach of it, so that the lion crosses in lion's jumps, the tail dancer landing where the head
 // dancer stood. The row-mates stand 1.45-1.70 m to the side, out of the grip's reach.
 Draft competition_real(int n, Rng& rng, const Limits& limits) {
@@ -152,27 +174,37 @@ Draft competition_real(int n, Rng& rng, const Limits& limits) {
     first[i] = width[i] == 1 ? 0 : width[i] == 3 ? -1 : -rng.below(2);
   const double across = rng.uniform(1.45, 1.70);
 
-  // The route's heights: a profile along it that rises and falls (a long wave and a gentler
-  // short one), scaled to as much relief as 0.8-2.5 m allows with at most kRouteRise between
-  // neighbours, at a random base, +-jitter.
+  // The route's heights: a profile along it that rises and falls (a long wave that climbs
+  // gently and drops steeply, and a gentler short one), scaled to as much relief as 0.8-2.5 m
+  // allows with at most kRouteRise up and kRouteFall down between neighbours, at a random base
+  // that puts its crest at 2.0 m or higher, +-jitter.
   const double nominal = 0.5 * (kRouteStepMin + kRouteStepMax);
   const double k1 = 2.0 * kPi / std::max(6.0, rng.uniform(0.6, 1.1) * (m - 1) * nominal);
   const double k2 = 2.0 * kPi / rng.uniform(5.0, 8.0);
-  const double p1 = rng.uniform(0.0, 2.0 * kPi), p2 = rng.uniform(0.0, 2.0 * kPi);
+  // The long wave's crest (sin t - sin 2t / 4 peaks at t = 1.9455) at a row away from the ends,
+  // where a tall pole can stand with a jump up to it and one down from it.
+  const double p1 = 1.9455 - k1 * (2 + rng.below(m - 4)) * nominal;
+  const double p2 = rng.uniform(0.0, 2.0 * kPi);
   std::vector<double> f(m);
-  double f_min = std::numeric_limits<double>::infinity(), f_max = -f_min, rise = 0.0;
+  double f_min = std::numeric_limits<double>::infinity(), f_max = -f_min, rise = 0.0, fall = 0.0;
   for (int i = 0; i < m; ++i) {
-    const double s = i * nominal;
-    f[i] = 0.85 * det_sin(k1 * s + p1) + 0.15 * det_sin(k2 * s + p2);
+    const double theta = k1 * i * nominal + p1;
+    f[i] = 0.85 * (det_sin(theta) - 0.25 * det_sin(2.0 * theta)) +
+           0.15 * det_sin(k2 * i * nominal + p2);
     f_min = std::min(f_min, f[i]);
     f_max = std::max(f_max, f[i]);
-    if (i > 0) rise = std::max(rise, std::abs(f[i] - f[i - 1]));
+    if (i > 0) {
+      rise = std::max(rise, f[i] - f[i - 1]);
+      fall = std::max(fall, f[i - 1] - f[i]);
+    }
   }
   const double span = kRealProfileTop - kRealLow - 2.0 * kHeightJitter;
   double scale = f_max > f_min ? span / (f_max - f_min) : 0.0;
   if (rise > 0.0) scale = std::min(scale, kRouteRise / rise);
-  const double base = rng.uniform(kRealLow + kHeightJitter,
-                                  kRealProfileTop - kHeightJitter - scale * (f_max - f_min));
+  if (fall > 0.0) scale = std::min(scale, kRouteFall / fall);
+  const double relief = scale * (f_max - f_min);
+  const double base = rng.uniform(std::max(kRealLow + kHeightJitter, kRealCrestLow - relief),
+                                  kRealProfileTop - kHeightJitter - relief);
   std::vector<double> profile(m), h(m);
   for (int i = 0; i < m; ++i) {
     profile[i] = base + scale * (f[i] - f_min);

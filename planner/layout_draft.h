@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -154,6 +155,9 @@ inline Vec2 unit(Vec2 v) {
 // (its jumps, its separation, its grip: the performers' when the limits have none).
 Draft competition_close(int n, Rng& rng);
 Draft competition_real(int n, Rng& rng, const Limits& limits);
+// Why no real set's route can be laid for these limits (its jumps at real spacing beyond the
+// grip's reach, the jumps or the separation), else empty.
+std::string real_route_refusal(const Limits& limits);
 Draft grid(int n, Rng& rng);
 Draft quincunx(int n, Rng& rng);
 Draft random_field(int n, Rng& rng);
