@@ -198,10 +198,14 @@ Draft competition_real(int n, Rng& rng, const Limits& limits) {
       fall = std::max(fall, f[i - 1] - f[i]);
     }
   }
+  // The grip's own climb and drop at the shortest route jump bound the profile's too.
+  const double up = reach.most(false), down = reach.most(true);
   const double span = kRealProfileTop - kRealLow - 2.0 * kHeightJitter;
   double scale = f_max > f_min ? span / (f_max - f_min) : 0.0;
-  if (rise > 0.0) scale = std::min(scale, kRouteRise / rise);
-  if (fall > 0.0) scale = std::min(scale, kRouteFall / fall);
+  if (rise > 0.0)
+    scale = std::min(scale, std::max(0.0, std::min(kRouteRise, up - 2.0 * kHeightJitter)) / rise);
+  if (fall > 0.0)
+    scale = std::min(scale, std::max(0.0, std::min(kRouteFall, down - 2.0 * kHeightJitter)) / fall);
   const double relief = scale * (f_max - f_min);
   const double base = rng.uniform(std::max(kRealLow + kHeightJitter, kRealCrestLow - relief),
                                   kRealProfileTop - kHeightJitter - relief);
@@ -213,22 +217,26 @@ Draft competition_real(int n, Rng& rng, const Limits& limits) {
 
   // One or two tall poles: the first on the route at its highest row away from the ends (two
   // rows in), the second either another on the route (three rows or more from the first) or
-  // beside it, a row-mate the route goes round.
+  // beside it, a row-mate the route goes round. Where the grip allows no jump onto a tall pole
+  // (or no row-mate stands by), the other kind stands in.
   const int tall = 1 + rng.below(2);
   const bool beside = tall == 2 && rng.below(2) == 1;
   std::vector<int> rows;
   for (int i = 2; i < m - 2; ++i)
     rows.push_back(i);
   std::stable_sort(rows.begin(), rows.end(), [&](int a, int b) { return h[a] > h[b]; });
-  const double up = reach.most(false), down = reach.most(true);
-  std::vector<int> summits;
+  std::vector<int> summits, tall_rows;
+  auto apart = [&](int row, int rows_apart) {
+    return std::none_of(tall_rows.begin(), tall_rows.end(),
+                        [&](int t) { return std::abs(t - row) < rows_apart; });
+  };
   for (int k : rows) {
     if (int(summits.size()) == (beside ? 1 : tall)) break;
-    if (std::any_of(summits.begin(), summits.end(), [&](int s) { return std::abs(s - k) < 3; }))
-      continue;
-    if (raise_summit(h, k, up, down)) summits.push_back(k);
+    if (apart(k, 3) && raise_summit(h, k, up, down)) {
+      summits.push_back(k);
+      tall_rows.push_back(k);
+    }
   }
-  if (summits.empty()) return {};
 
   // The route along x, winding gently sideways (at most 0.2 m per metre along, so a row's
   // poles never come nearer the next row's than the route jump between them): each jump as
@@ -273,40 +281,38 @@ Draft competition_real(int n, Rng& rng, const Limits& limits) {
                               ys[i] + k * across + rng.uniform(-kMateJitter, kMateJitter),
                               std::clamp(height, kRealLow, kRealMateTop)));
     }
-  std::vector<PileIndex> towers;
-  for (int s : summits)
-    towers.push_back(route[s]);
   auto lower_beside = [&](PileIndex t) {
     for (auto [row, p] : mates)
       if (p != t && length(d.piles[p].ground() - d.piles[t].ground()) <= kNearby)
         d.piles[p].height =
             std::max(kRealLow, std::min(d.piles[p].height, d.piles[t].height - kTallAbove - 0.05));
   };
-  for (PileIndex t : towers)
-    lower_beside(t);
+  for (int k : summits)
+    lower_beside(route[k]);
 
-  // A tall row-mate beside the route: a middle row's, not next to a summit, raised 0.5-0.9 m
+  // Tall row-mates beside the route, as many as the route's summits left wanted: a middle
+  // row's (two rows or more from a summit, three from another such pole), raised 0.5-0.9 m
   // above every pole near it, at most 3.0 m.
-  if (tall == 2 && (beside || summits.size() < 2)) {
-    std::vector<PileIndex> candidates;
+  for (int wanted = tall - int(summits.size()); wanted > 0; --wanted) {
+    std::vector<std::pair<int, PileIndex>> candidates;
     for (auto [row, p] : mates)
-      if (row >= 2 && row < m - 2 && std::none_of(summits.begin(), summits.end(), [&](int s) {
-            return std::abs(s - row) < 2;
-          }))
-        candidates.push_back(p);
-    if (!candidates.empty()) {
-      const PileIndex t = candidates[rng.below(int(candidates.size()))];
-      double top = 0.0;
-      for (PileIndex q = 0; q < d.piles.size(); ++q)
-        if (q != t && length(d.piles[q].ground() - d.piles[t].ground()) <= kNearby)
-          top = std::max(top, d.piles[q].height);
-      const double raised = std::min(kRealTallTop, top + rng.uniform(0.5, 0.9));
-      if (raised >= top + kTallAbove && raised > d.piles[t].height) {
-        d.piles[t].height = raised;
-        lower_beside(t);
-      }
-    }
+      if (row >= 2 && row < m - 2 && apart(row, 2) &&
+          std::none_of(tall_rows.begin() + std::ptrdiff_t(summits.size()), tall_rows.end(),
+                       [&](int t) { return std::abs(t - row) < 3; }))
+        candidates.push_back({row, p});
+    if (candidates.empty()) break;
+    const auto [row, t] = candidates[rng.below(int(candidates.size()))];
+    double top = 0.0;
+    for (PileIndex q = 0; q < d.piles.size(); ++q)
+      if (q != t && length(d.piles[q].ground() - d.piles[t].ground()) <= kNearby)
+        top = std::max(top, d.piles[q].height);
+    const double raised = std::min(kRealTallTop, top + rng.uniform(0.5, 0.9));
+    if (raised < top + kTallAbove || raised <= d.piles[t].height) break;
+    d.piles[t].height = raised;
+    lower_beside(t);
+    tall_rows.push_back(row);
   }
+  if (tall_rows.empty()) return {};  // no tall pole
 
   // The lion at the ends: the tail dancer on the first route pole, the head dancer on the
   // second, each with both feet on its plate; the same on the last two.

@@ -1,7 +1,7 @@
 // Generated layouts: solvable, crossable without the dancers letting go, legal at both ends, within
 // the ranges docs/layouts.md gives, deterministic, and --tall raises real obstacles that the plan
 // then walks around. Competition sets at real spacing: poles 1.2-1.8 m apart, a dancer's feet on
-// one plate, crossed with jumps.
+// one plate, crossed in lion's jumps along a route within the performers' grip.
 
 #include "planner/layout.h"
 
@@ -20,6 +20,7 @@
 #include "planner/legality.h"
 #include "planner/move.h"
 #include "planner/search.h"
+#include "planner/troupe.h"
 
 namespace lp = liondance::planner;
 
@@ -251,13 +252,27 @@ lp::LayoutOptions real_set(std::uint64_t seed, int count = 0, int tall = 0) {
   return options;
 }
 
-// The poles as real competition sets have them: 21, nearest neighbours 1.2-1.8 m apart, 0.8-3.0 m
-// high, 38 cm plates, with a tall pole (0.25 m above every pole within 1.6 m) on the way.
-void expect_real_geometry(const lp::Layout& layout, int count) {
+// What shot files plan with (shot/shot.h, which the planner library does not link) and `piles`
+// checks with: the performers' grip on, the dancers allowed closer, the costume's length.
+lp::Limits shot_like(const lp::Troupe& troupe = {}) {
+  lp::Limits l;
+  l.min_separation = 0.6;
+  l.max_separation = lp::costume_separation(troupe);
+  l.grip = lp::GripReach(troupe);
+  return l;
+}
+
+// The poles as real competition sets have them: nearest neighbours 1.2-1.8 m apart, 0.8-3.0 m
+// high, 38 cm plates; heights that rise and fall by `relief` or more (as far as the grip lets
+// the route climb), and a tall pole (0.25 m above every pole within 1.8 m) 2.0 m high or more.
+void expect_real_geometry(const lp::Layout& layout, int count, double relief = 0.8) {
   const lp::LayoutSpec spec =
       lp::layout_spec(lp::LayoutKind::kCompetition, lp::LayoutSpacing::kReal);
+  EXPECT_EQ(spec.min_height, 0.8);
+  EXPECT_EQ(spec.max_height, 3.0);
   ASSERT_EQ(int(layout.piles.size()), count);
   int tall_poles = 0;
+  double lowest = INFINITY, highest = 0.0;
   for (std::size_t i = 0; i < layout.piles.size(); ++i) {
     const lp::Pile& p = layout.piles[i];
     EXPECT_GE(p.height, 0.8) << "pile " << i;
@@ -268,19 +283,21 @@ void expect_real_geometry(const lp::Layout& layout, int count) {
     EXPECT_LE(nn, 1.8) << "pile " << i;
     double top = 0.0;
     for (std::size_t j = 0; j < layout.piles.size(); ++j)
-      if (j != i && std::hypot(p.x - layout.piles[j].x, p.y - layout.piles[j].y) <= 1.6)
+      if (j != i && std::hypot(p.x - layout.piles[j].x, p.y - layout.piles[j].y) <= 1.8)
         top = std::max(top, layout.piles[j].height);
     tall_poles += p.height >= top + 0.25;
+    lowest = std::min(lowest, p.height);
+    highest = std::max(highest, p.height);
   }
-  EXPECT_EQ(spec.min_height, 0.8);
-  EXPECT_EQ(spec.max_height, 3.0);
-  EXPECT_GE(tall_poles, 1) << "a tall pole on the way";
+  EXPECT_GE(tall_poles, 1) << "a tall pole";
+  EXPECT_GE(highest, 2.0);
+  EXPECT_GE(highest - lowest, relief) << "heights rise and fall";
 }
 
 // Each dancer stands with both feet on one plate, the tail dancer on a plate behind the head
-// dancer's, legal under the default limits (shared plates: radius 0.19 >= 0.18).
+// dancer's, legal under shot limits (shared plates: radius 0.19 >= 0.18; the grip holds).
 void expect_one_plate_each(const lp::Layout& layout, const lp::Configuration& q) {
-  const lp::Limits limits;
+  const lp::Limits limits = shot_like();
   ASSERT_GE(layout.piles[q[0]].radius, limits.shared_plate_radius);
   EXPECT_EQ(q[0], q[1]);
   EXPECT_EQ(q[2], q[3]);
@@ -290,16 +307,22 @@ void expect_one_plate_each(const lp::Layout& layout, const lp::Configuration& q)
   EXPECT_GT(layout.piles[q[0]].x, layout.piles[q[2]].x) << "facing along the lane (+x)";
 }
 
+// The grip's spare reach at one moment: the dancers' feet midpoints at a separation and a dz.
+double grip_spare(const lp::Limits& limits, lp::Vec2 head, lp::Vec2 tail, double dz) {
+  return limits.grip.max_separation(dz) - lp::length(head - tail);
+}
+
 class RealSpacing : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(RealSpacing, PolesStandAsAtCompetitions) {
-  const lp::Layout layout = lp::generate_layout(real_set(GetParam()));
+  const lp::Layout layout = lp::generate_layout(real_set(GetParam()), shot_like());
   expect_real_geometry(layout, 21);
   EXPECT_TRUE(layout.raised.empty());
+  EXPECT_EQ(layout.attempt, 0) << "the first field drawn is crossable: by design, not by retries";
 }
 
 TEST_P(RealSpacing, EachDancerStandsOnOnePlateAtBothEnds) {
-  const lp::Layout layout = lp::generate_layout(real_set(GetParam()));
+  const lp::Layout layout = lp::generate_layout(real_set(GetParam()), shot_like());
   expect_one_plate_each(layout, layout.start);
   expect_one_plate_each(layout, layout.goal);
   // At the very ends: the tail dancer on the first pole along x, the head dancer on the last.
@@ -317,39 +340,52 @@ TEST_P(RealSpacing, EachDancerStandsOnOnePlateAtBothEnds) {
       EXPECT_NE(layout.start[a], layout.goal[b]) << "the goal shares no pile with the start";
 }
 
-// No step joins two poles 1.2 m or more apart: every move is a dancer's jump or the lion's jump.
-TEST_P(RealSpacing, IsCrossedWithJumps) {
-  const lp::Layout layout = lp::generate_layout(real_set(GetParam()));
-  const lp::Limits limits;
+// With the grip on, the lion crosses in lion's jumps along the route: the tail dancer lands on
+// the plate the head dancer has just left, every jump 1.25-1.38 m, and every stance keeps 0.04 m
+// of the grip's reach in hand. No step reaches the next pole.
+TEST_P(RealSpacing, IsCrossedInLionsJumpsWithTheGripOn) {
+  const lp::Limits limits = shot_like();
+  const lp::Layout layout = lp::generate_layout(real_set(GetParam()), limits);
   const lp::Plan plan = lp::Planner(layout.piles, limits).plan(layout.start, layout.goal);
   ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << plan.reason;
   expect_crosses_the_set(layout, plan);
-  int lion_jumps = 0;
-  for (std::size_t i = 0; i + 1 < plan.configurations.size(); ++i) {
-    const lp::Configuration& from = plan.configurations[i];
-    const lp::Configuration& to = plan.configurations[i + 1];
-    EXPECT_TRUE(lp::check_transition(layout.piles, limits, from, to).empty());
-    const std::optional<lp::MoveKind> kind = lp::transition_kind(from, to);
-    ASSERT_TRUE(kind.has_value());
-    EXPECT_NE(*kind, lp::MoveKind::kStep) << "move " << i;
-    lion_jumps += *kind == lp::MoveKind::kLionJump;
+  const lp::Piles& piles = layout.piles;
+  for (std::size_t i = 0; i < plan.configurations.size(); ++i) {
+    const lp::Configuration& q = plan.configurations[i];
+    EXPECT_GE(
+        grip_spare(limits, piles[q[0]].ground(), piles[q[2]].ground(), lp::dancers_dz(piles, q)),
+        0.04 - 1e-9)
+        << "configuration " << i;
+    if (i + 1 == plan.configurations.size()) break;
+    const lp::Configuration& next = plan.configurations[i + 1];
+    EXPECT_TRUE(lp::check_transition(piles, limits, q, next).empty())
+        << lp::describe(lp::check_transition(piles, limits, q, next));
+    ASSERT_EQ(lp::transition_kind(q, next), lp::MoveKind::kLionJump) << "move " << i;
+    EXPECT_EQ(next[2], q[0]) << "the tail dancer lands where the head dancer stood";
+    const double jump = lp::length(piles[next[0]].ground() - piles[q[0]].ground());
+    EXPECT_GE(jump, 1.25 - 1e-9) << "move " << i;
+    EXPECT_LE(jump, 1.38 + 1e-9) << "move " << i;
   }
-  EXPECT_GE(lion_jumps, 1);
-  // Steps alone cannot cross it, so the set is one that needs the jumps.
-  lp::Limits steps;
+  lp::Limits steps = limits;
   steps.max_jump = 0.0;
-  EXPECT_EQ(lp::Planner(layout.piles, steps).plan(layout.start, layout.goal).status,
+  EXPECT_EQ(lp::Planner(piles, steps).plan(layout.start, layout.goal).status,
             lp::PlanStatus::kNoPath);
 }
 
+// The route follows the performers' grip whether or not the limits check it: the library's
+// limits (no grip) give bitwise the field shot limits give.
 TEST_P(RealSpacing, SameSeedGivesBitwiseTheSameField) {
-  const lp::Layout a = lp::generate_layout(real_set(GetParam()));
-  const lp::Layout b = lp::generate_layout(real_set(GetParam()));
-  ASSERT_EQ(a.piles.size(), b.piles.size());
-  EXPECT_EQ(0, std::memcmp(a.piles.data(), b.piles.data(), a.piles.size() * sizeof(lp::Pile)));
-  EXPECT_EQ(a.start, b.start);
-  EXPECT_EQ(a.goal, b.goal);
-  const lp::Layout other = lp::generate_layout(real_set(GetParam() + 100));
+  const lp::Layout a = lp::generate_layout(real_set(GetParam()), shot_like());
+  const lp::Layout b = lp::generate_layout(real_set(GetParam()), shot_like());
+  const lp::Layout library = lp::generate_layout(real_set(GetParam()));
+  for (const lp::Layout* other : {&b, &library}) {
+    ASSERT_EQ(a.piles.size(), other->piles.size());
+    EXPECT_EQ(0,
+              std::memcmp(a.piles.data(), other->piles.data(), a.piles.size() * sizeof(lp::Pile)));
+    EXPECT_EQ(a.start, other->start);
+    EXPECT_EQ(a.goal, other->goal);
+  }
+  const lp::Layout other = lp::generate_layout(real_set(GetParam() + 100), shot_like());
   EXPECT_NE(0, std::memcmp(a.piles.data(), other.piles.data(), a.piles.size() * sizeof(lp::Pile)))
       << "another seed gives another field";
 }
@@ -359,7 +395,7 @@ TEST_P(RealSpacing, TallPolesAreObstaclesThePlanJumpsAround) {
   const lp::Layout base = lp::generate_layout(real_set(GetParam()));
   const lp::Layout tall = lp::generate_layout(real_set(GetParam(), 0, 2));
   ASSERT_EQ(tall.piles.size(), base.piles.size());
-  ASSERT_FALSE(tall.raised.empty()) << "a pole in a row of two or three can be raised";
+  ASSERT_FALSE(tall.raised.empty()) << "a pole on the way can be raised";
   EXPECT_LE(tall.raised.size(), 2u);
   expect_raised_out_of_reach(tall, limits);
   const lp::Plan plan = lp::Planner(tall.piles, limits).plan(tall.start, tall.goal);
@@ -370,17 +406,52 @@ TEST_P(RealSpacing, TallPolesAreObstaclesThePlanJumpsAround) {
         EXPECT_NE(q[k], r) << "no foot lands on raised pole " << r;
 }
 
-INSTANTIATE_TEST_SUITE_P(LayoutsReal, RealSpacing, ::testing::Values(1u, 2u, 3u, 4u, 5u, 6u),
+INSTANTIATE_TEST_SUITE_P(LayoutsReal, RealSpacing, ::testing::Range<std::uint64_t>(1, 21),
                          [](const ::testing::TestParamInfo<std::uint64_t>& seed) {
                            return "seed" + std::to_string(seed.param);
                          });
 
-TEST(LayoutRealSpacing, ExplicitCountsAreExactAndSolvable) {
-  for (int n : {12, 37, 40, 400}) {
-    const lp::Layout layout = lp::generate_layout(real_set(7, n));
+TEST(LayoutRealSpacing, ExplicitCountsAreExactAndCrossedWithTheGripOn) {
+  const lp::Limits limits = shot_like();
+  for (int n : {12, 30, 37, 40, 400}) {
+    const lp::Layout layout = lp::generate_layout(real_set(7, n), limits);
     expect_real_geometry(layout, n);
-    const lp::Plan plan = lp::Planner(layout.piles, {}).plan(layout.start, layout.goal);
-    EXPECT_EQ(plan.status, lp::PlanStatus::kFound) << n << " poles: " << plan.reason;
+    EXPECT_EQ(layout.attempt, 0) << n << " poles";
+    const lp::Plan plan = lp::Planner(layout.piles, limits).plan(layout.start, layout.goal);
+    ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << n << " poles: " << plan.reason;
+    for (const lp::Move& m : lp::moves_of(layout.piles, plan.configurations))
+      EXPECT_EQ(m.kind, lp::MoveKind::kLionJump) << n << " poles";
+  }
+}
+
+// The route is laid for the grip the limits carry: performers whose head dancer sits back less
+// hold the belt less far, and the route's jumps shorten to keep 0.04 m of it in hand; with no
+// sit-back the grip holds no jump of 1.25 m between level plates, and real spacing is refused.
+TEST(LayoutRealSpacing, TheRouteFollowsTheGripModel) {
+  lp::Troupe shorter;
+  shorter.head_sit_back = 0.05;
+  const lp::Limits limits = shot_like(shorter);
+  ASSERT_LT(limits.grip.max_separation(0.0), shot_like().grip.max_separation(0.0));
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const lp::Layout layout = lp::generate_layout(real_set(seed), limits);
+    expect_real_geometry(layout, 21, 0.4);
+    const lp::Plan plan = lp::Planner(layout.piles, limits).plan(layout.start, layout.goal);
+    ASSERT_EQ(plan.status, lp::PlanStatus::kFound) << "seed " << seed << ": " << plan.reason;
+    for (const lp::Configuration& q : plan.configurations)
+      EXPECT_GE(grip_spare(limits, layout.piles[q[0]].ground(), layout.piles[q[2]].ground(),
+                           lp::dancers_dz(layout.piles, q)),
+                0.04 - 1e-9)
+          << "seed " << seed;
+  }
+  lp::Troupe upright;
+  upright.head_sit_back = 0.0;
+  try {
+    lp::generate_layout(real_set(1), shot_like(upright));
+    FAIL() << "laid a route the grip cannot hold";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("real spacing needs route jumps of 1.25 m"),
+              std::string::npos)
+        << e.what();
   }
 }
 
