@@ -113,7 +113,8 @@ Runner add_piles_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--spacing", args->spacing,
                   "close (poles about 0.5-0.75 m apart, a foot to each) or real (competition "
-                  "only: 1.2-1.8 m, a dancer's feet on one plate, crossed with jumps)")
+                  "only: 1.2-1.8 m, a dancer's feet on one plate, crossed in lion's jumps along a "
+                  "route within the performers' grip)")
       ->capture_default_str();
   sub->add_option("--count", args->count, "Number of piles (0: the layout's default)")
       ->type_name("INT")

@@ -371,16 +371,16 @@ TEST(CliPiles, DefaultLayoutIsCompetition) {
 }
 
 // --spacing real: 21 poles at competition spacing, each dancer's feet on one plate at both ends,
-// and a plan made of jumps (no step reaches the next pole). The file plans with the grip off
-// (no stance that far apart keeps the hands on the belt under the performers' grip).
-TEST(CliPiles, RealSpacingIsCrossedWithJumps) {
+// written with the grip on, and a plan of lion's jumps along the route that keeps 0.04 m of the
+// grip's reach in hand (no step reaches the next pole).
+TEST(CliPiles, RealSpacingIsCrossedWithLionsJumpsGripOn) {
   TempDir dir;
   Result r = run(dir.path(), {"piles", "--layout", "competition", "--spacing", "real", "--seed",
                               "2", "-o", "r.json", "--svg", "r.svg"});
   ASSERT_EQ(r.code, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "competition layout (real spacing), 21 piles, seed 2"))
       << describe(r);
-  EXPECT_TRUE(contains(r.err, "grip (L7) is off")) << describe(r);
+  EXPECT_TRUE(r.err.empty()) << describe(r);
   const json shot = json::parse(read_file(dir / "r.json"));
   ASSERT_EQ(shot.at("piles").size(), 21u);
   for (const json& p : shot.at("piles"))
@@ -390,19 +390,17 @@ TEST(CliPiles, RealSpacingIsCrossedWithJumps) {
     EXPECT_EQ(q.at(0), q.at(1)) << end;
     EXPECT_EQ(q.at(2), q.at(3)) << end;
   }
-  EXPECT_EQ(shot.at("lion").at("limits").at("grip"), false);
+  EXPECT_EQ(shot.at("lion").at("limits").at("grip"), true);
   EXPECT_TRUE(contains(read_file(dir / "r.svg"), "real spacing"));
 
   r = run(dir.path(), {"plan", "r.json", "--json"});
   ASSERT_EQ(r.code, 0) << describe(r);
   const json plan = json::parse(r.out);
   EXPECT_EQ(plan.at("status"), "found");
-  int jumps = 0;
-  for (const json& m : plan.at("moves")) {
-    EXPECT_NE(m.at("kind"), "step") << r.out;
-    jumps += m.at("kind") == "jump" || m.at("kind") == "lion_jump";
-  }
-  EXPECT_GT(jumps, 0) << r.out;
+  ASSERT_FALSE(plan.at("moves").empty()) << r.out;
+  for (const json& m : plan.at("moves"))
+    EXPECT_EQ(m.at("kind"), "lion_jump") << r.out;
+  EXPECT_GE(plan.at("grip").at("least_margin").get<double>(), 0.04 - 1e-9) << r.out;
 
   Result again = run(dir.path(), {"piles", "--layout", "competition", "--spacing", "real", "--seed",
                                   "2", "-o", "s.json"});
