@@ -1,9 +1,10 @@
 // Time per plan, nodes expanded and moves, for each algorithm: on a 21-pole competition set (at
-// close spacing, and at real spacing as -21, the grip off there), and
+// close spacing, and at real spacing as -21), and
 // random fields of 60 (the paper's size), 2,000, 2,449 and 10,000 piles crossed from one end to
 // the other, with shot limits (the grip on, jumps on; `plan`); the same fields in the paper's
-// model (no grip, no jumps, no shared plates; `paper`); the connection bound (`liondance plan`
-// runs it after every plan); and generating such a field (`generate_layout`, seed 1).
+// model (no grip, no jumps, no shared plates; `paper`); the connection bound (the layout
+// generator's test for close sets in the paper's model); and generating such a field
+// (`generate_layout`, seed 1).
 //
 //   build/bin/planner_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
@@ -37,8 +38,7 @@ struct Case {
   std::unique_ptr<lp::Planner> paper;
 };
 
-// The competition set at real spacing, poles 1.25-1.6 m apart: planned with shot limits but
-// the grip off, since the grip holds the belt only up to 1.24 m apart (docs/planner.md).
+// The competition set at real spacing, poles 1.2-1.8 m apart: planned with shot limits.
 constexpr int kReal = -21;
 
 // Fields are generated once per size and shared by the algorithms, so they plan the same task;
@@ -51,10 +51,7 @@ Case& field(int piles) {
     lp::Limits shot = liondance::shot::shot_limits();
     lp::LayoutOptions options{lp::LayoutKind::kRandom, piles, 1};
     if (piles == 21 || piles == kReal) options = {lp::LayoutKind::kCompetition, 21, 1};
-    if (piles == kReal) {
-      options.spacing = lp::LayoutSpacing::kReal;
-      shot.grip = {};
-    }
+    if (piles == kReal) options.spacing = lp::LayoutSpacing::kReal;
     Case c;
     c.layout = lp::generate_layout(options, shot);
     c.shot = std::make_unique<lp::Planner>(c.layout.piles, shot, liondance::shot::shot_costs());

@@ -365,10 +365,9 @@ TEST(Moves, PlansCrossEveryGeneratedLayoutWithinAQuarterOfTheFewestMoves) {
 
 // Competition sets at real spacing (poles 1.25-1.6 m apart, each dancer on one plate): only
 // jumps cross them; the default plan takes the fewest moves and A* the optimal cost (brute
-// force). Shot limits but the grip, which holds the belt only up to 1.24 m apart.
+// force). Shot limits, the grip on.
 TEST(Moves, RealSpacingSetsAreCrossedWithJumpsInTheFewestMoves) {
-  lp::Limits limits = shot_like();
-  limits.grip = {};
+  const lp::Limits limits = shot_like();
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     lp::LayoutOptions options{lp::LayoutKind::kCompetition, 0, seed};
