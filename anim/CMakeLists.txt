@@ -11,8 +11,8 @@ add_library(liondance_anim
   flight.cpp
   keys.cpp
   posture.cpp
+  grip.cpp
   legs.cpp
-  rehearsal.cpp
   quality.cpp
 )
 add_library(liondance::anim ALIAS liondance_anim)

@@ -39,10 +39,6 @@ Vec3 hermite5(Vec3 p0, Vec3 v0, Vec3 a0, Vec3 p1, Vec3 v1, Vec3 a1, double h, do
 
 constexpr Vec3 kDown{0.0, 0.0, -kGravity};
 
-Vec3 flat_of(Vec3 v) {
-  return {v.x, v.y, 0.0};
-}
-
 Vec3 ballistic(const FlightPath& p, double airtime, double dt) {
   const double s = dt / airtime;
   Vec3 q = lerp(p.pelvis_off, p.pelvis_land, s);
@@ -142,9 +138,13 @@ FlightTiming flight_timing(const FlightPath& path, double airtime, double push_d
   const Vec3 chord = path.pelvis_land - path.pelvis_off;
   const double up = chord.z / airtime + 0.5 * kGravity * airtime;    // vertical speed, leaving
   const double down = 0.5 * kGravity * airtime - chord.z / airtime;  // and arriving
-  // Covering the depth at half the speed (a smooth start from rest or stop).
-  auto phase = [](double depth, double speed) {
-    return speed > 0.0 ? std::clamp(2.0 * depth / speed, kPhaseMin, kPhaseMax) : kPhaseMax;
+  const double across = std::hypot(chord.x, chord.y) / airtime;      // horizontal speed
+  // Covering the depth at half the speed (a smooth start from rest or stop), and no more than
+  // kPhaseReach across (the pelvis stays over the feet).
+  auto phase = [&](double depth, double speed) {
+    double h = speed > 0.0 ? 2.0 * depth / speed : kPhaseMax;
+    if (across > 0.0) h = std::min(h, 2.0 * path.phase_reach / across);
+    return std::clamp(h, kPhaseMin, kPhaseMax);
   };
   t.crouch = kCrouchMin;
   t.push = phase(push_depth, up);
@@ -163,10 +163,11 @@ Vec3 flight_sole(const Flight& f, int side, double t) {
 
 Vec3 flight_pelvis(const Flight& f, Vec3 from, Vec3 to, double t) {
   // The path's pelvis stands over the feet; the keys' stands where the posture rules put it
-  // (leaning towards the partner): the flight carries the keys' horizontal offsets from take-off
-  // to landing, linearly (still a parabola under gravity).
-  const Vec3 shift_off = flat_of(from - f.path.pelvis_off);
-  const Vec3 shift_land = flat_of(to - f.path.pelvis_land);
+  // (leaning towards the partner, lower in a wide stance): the jump is offset to leave from a
+  // little above the key before it and to land a little above the key after it, the flight
+  // carrying the offset from one to the other linearly (still a parabola under gravity).
+  const Vec3 shift_off = from + Vec3{0.0, 0.0, f.path.rise} - f.path.pelvis_off;
+  const Vec3 shift_land = to + Vec3{0.0, 0.0, f.path.rise} - f.path.pelvis_land;
   const double T = f.airtime();
   const Vec3 v_shift = (1.0 / T) * (shift_land - shift_off);
   if (t <= f.t_crouch)

@@ -20,9 +20,12 @@ inline constexpr double kGravity = 9.81;  // m/s^2
 struct FlightPath {
   std::array<Vec3, 2> sole_from;  // sole centres, left and right
   std::array<Vec3, 2> sole_to;
-  Vec3 pelvis_off;          // at take-off
-  Vec3 pelvis_land;         // at landing
-  double tuck = 0.0;        // the feet drawn up towards the pelvis mid-flight, metres
+  Vec3 pelvis_off;    // at take-off
+  Vec3 pelvis_land;   // at landing
+  double tuck = 0.0;  // the feet drawn up towards the pelvis mid-flight, metres
+  double rise = 0.0;  // the pelvis above its stance's key at take-off and landing
+  // The most the pelvis moves across in the push and in the absorption (their length follows).
+  double phase_reach = 0.25;
   double half_sole = 0.0;   // the sole's half diagonal (its disc seen from above)
   double clearance = 0.10;  // above any plate under the path other than the dancer's own
 };
@@ -75,9 +78,10 @@ Vec3 flight_sole(const Flight& f, int side, double t);
 // Phase of the flight, 0 at take-off to 1 at landing.
 double flight_phase(const Flight& f, double t);
 
-// Times of a flight's phases for an airtime: the crouch over at least `crouch_min` seconds, the
-// push and the absorption sized so that the pelvis moves monotonically into and out of them
-// (`push_depth` and `absorb_depth`: how far the pelvis may sink, metres).
+// Times of a flight's phases for an airtime: the crouch and the recovery over at least 0.3 s, the
+// push and the absorption sized so that the pelvis moves monotonically into and out of them,
+// sinking at most `push_depth` and `absorb_depth` (metres) and moving at most the path's
+// phase_reach across.
 struct FlightTiming {
   double crouch = 0.0;
   double push = 0.0;

@@ -379,6 +379,10 @@ void Performance::build_keys() {
             for (double dip : {0.0, 0.05, 0.1, 0.15, 0.2, -0.05, -0.1})
               if (!in(kShifts, shift) || !in(kDips, dip))
                 tail_try((20.0 + 20.0 * b) * kDegree, shift, dip);
+      // ... or upright, reaching up to a partner standing much higher.
+      if (best_gap > kWideSearchGap)
+        for (double dip : {0.0, -0.05, -0.1})
+          tail_try(0.0, 0.0, dip);
       keys_[i][kTailDancer] = chosen;
     }
   };

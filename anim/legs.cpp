@@ -18,6 +18,8 @@ constexpr double kHeelMax = 75.0 * kDegree;   // on the toes at most (toe extens
 constexpr double kKneeOpen = 50.0 * kDegree;  // knee direction at most this far from the toes
 constexpr double kKneeShare = 0.4;  // share of the shank's sideways lean taken by the knee
 constexpr double kAbductionMargin = 4.0 * kDegree;  // the guards act this near the limits
+constexpr double kAbductionHeel = 30.0 * kDegree;   // heel raise by which a planted hip is guarded
+constexpr double kPlantedMargin = 1.0 * kDegree;    // and how near its limit it is guarded anyway
 constexpr double kRollMargin = 2.0 * kDegree;       // the roll guard's turn keeps the twists inside
 // The roll guard fades out from 45 to 60 degrees of roll: near 90 the y-x-z angles are singular.
 constexpr double kRollGuardTo = 60.0 * kDegree;
@@ -131,10 +133,18 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
         // Abduction guard, for a swinging leg (faded in with relax): the turn that takes the
         // hip's abduction back towards its soft limit, from its rate of change with the turn
         // (a finite difference; regularised where the turn barely changes it).
+        // A planted leg gets it too as its heel rises (the hip guard sees the flat foot only).
+        // (And, within kPlantedMargin of its range, a planted leg's with its heel down.)
+        const double b_weight =
+            t.relax[side] + (1.0 - t.relax[side]) * smooth5(raise / kAbductionHeel);
         const double b_excess =
-            t.relax[side] *
-            soft_excess(e.y, {abduction.min + kAbductionMargin, abduction.max - kAbductionMargin},
-                        kAbductionMargin);
+            b_weight *
+                soft_excess(e.y,
+                            {abduction.min + kAbductionMargin, abduction.max - kAbductionMargin},
+                            kAbductionMargin) +
+            (1.0 - b_weight) *
+                soft_excess(e.y, {abduction.min + kPlantedMargin, abduction.max - kPlantedMargin},
+                            kPlantedMargin);
         // The leg with the knee turned by kSwivelProbe, for the guards' rates (solved once).
         std::optional<TwoBoneSolution> probe;
         auto probed = [&]() -> const TwoBoneSolution& {

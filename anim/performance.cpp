@@ -14,6 +14,17 @@ namespace liondance::anim {
 
 using namespace posture;
 
+namespace {
+
+planner::Troupe performers(const Skeleton& head, const Skeleton& tail) {
+  planner::Troupe t;
+  t.head.height = head.height;
+  t.tail.height = tail.height;
+  return t;
+}
+
+}  // namespace
+
 const char* stance_name(Stance s) {
   switch (s) {
     case Stance::kReady:
@@ -51,7 +62,9 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
     : piles_(std::move(piles)),
       configurations_(std::move(configurations)),
       rhythm_(rhythm),
-      skeletons_{head, tail} {
+      skeletons_{head, tail},
+      troupe_(performers(head, tail)),
+      grip_(troupe_) {
   validate_input();
   build_plants();
   build_timing();
@@ -68,7 +81,9 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
     : piles_(std::move(piles)),
       configurations_(std::move(configurations)),
       rhythm_(rhythm),
-      skeletons_{head, tail} {
+      skeletons_{head, tail},
+      troupe_(performers(head, tail)),
+      grip_(troupe_) {
   validate_input();
   build_plants();
   build_timing();
@@ -101,6 +116,41 @@ DancerPoses Performance::search_pose(double t, bool with_tail) {
   return evaluate(t, with_tail);
 }
 
+double Performance::airborne(int d, Located at, double t) const {
+  if (steps() == 0) return 0.0;
+  const int f = transitions_[at.step].flight[d];
+  if (f < 0) return 0.0;
+  // In the air, the stance's rules easing off over the push and back on over the absorption.
+  const Flight& fl = flights_[f];
+  return smooth5((t - fl.t_crouch) / (fl.t_off - fl.t_crouch)) *
+         smooth5((fl.t_absorbed - t) / (fl.t_absorbed - fl.t_land));
+}
+
+Performance::Footing Performance::footing(Located at) const {
+  auto of = [&](std::size_t i) {
+    const planner::Configuration& q = configurations_[i];
+    Footing f;
+    std::array<planner::Vec2, 2> mid;
+    for (int d = 0; d < 2; ++d) {
+      const planner::Pile& a = piles_[q[2 * d]];
+      const planner::Pile& b = piles_[q[2 * d + 1]];
+      mid[d] = 0.5 * (a.ground() + b.ground());
+      f.plates[d] = 0.5 * (a.height + b.height);
+    }
+    f.separation = planner::length(mid[0] - mid[1]);
+    f.dz = f.plates[0] - f.plates[1];
+    return f;
+  };
+  const Footing a = of(at.step);
+  if (steps() == 0) return a;
+  const Footing b = of(at.step + 1);
+  const double s = smooth5(at.u);
+  auto m = [s](double x, double y) { return x + s * (y - x); };
+  return {m(a.separation, b.separation),
+          m(a.dz, b.dz),
+          {m(a.plates[0], b.plates[0]), m(a.plates[1], b.plates[1])}};
+}
+
 DancerPoses Performance::pose_at(double t) const {
   return evaluate(t, true);
 }
@@ -128,6 +178,18 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
     ht.foot_yaw[side] = out.feet[side].yaw;
     ht.relax[side] = out.feet[side].relax;
   }
+  const Footing where = footing(at);
+  // Its hips where the grip model has them: sat back towards the tail dancer as far as the
+  // separation needs, inside its band (but in the air).
+  hk.pelvis -= grip_.sit_back(where.separation, where.dz) * heading(hk.yaw);
+  {
+    const double z = hk.pelvis.z;
+    keep_hips_in_band(hk, where.plates[0], planner::hip_low(troupe_, kHeadDancer),
+                      planner::hip_high(troupe_, kHeadDancer));
+    // A stance's band: not while a foot swings (its plate is neither left nor reached yet).
+    const double stepping = std::max(out.feet[0].relax, out.feet[1].relax);
+    hk.pelvis.z = z + (1.0 - airborne(kHeadDancer, at, t)) * (1.0 - stepping) * (hk.pelvis.z - z);
+  }
   constrain_pelvis(hs, hk, ht.sole, ht.foot_yaw, ht.relax, drops(0));
   guard_hips(hs, hk, ht.sole, ht.foot_yaw);
   const Transform prop = lion_head(hs, hk, beats, rhythm_.exaggeration);
@@ -147,9 +209,17 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
     tt.foot_yaw[side] = out.feet[2 + side].yaw;
     tt.relax[side] = out.feet[2 + side].relax;
   }
-  constrain_pelvis(ts, tk, tt.sole, tt.foot_yaw, tt.relax, drops(2));
+  const PelvisBounds legs = constrain_pelvis(ts, tk, tt.sole, tt.foot_yaw, tt.relax, drops(2));
   const auto grips = grip_points(hs, ts, out.world[0][kPelvis]);
-  fit_tail_trunk(ts, tk, grips);
+  {
+    const double z = tk.pelvis.z;
+    hips_to_the_belt(ts, tk, grips, where.plates[1], planner::hip_low(troupe_, kTailDancer),
+                     planner::hip_high(troupe_, kTailDancer), legs,
+                     hip_room(ts, tk, tt.sole, tt.foot_yaw));
+    tk.pelvis.z = z + (1.0 - airborne(kTailDancer, at, t)) * (tk.pelvis.z - z);
+  }
+  // The hips' room again where the pelvis has moved to the belt.
+  fit_tail_trunk(ts, tk, grips, hip_room(ts, tk, tt.sole, tt.foot_yaw));
   guard_hips(ts, tk, tt.sole, tt.foot_yaw);
   tail_arm_targets(ts, tk, grips, body_capsules(hs, out.world[0]), tt, out.grip_gap);
   out.unreached_by[1] = pose_dancer(ts, tk, tt, out.pose[1], out.world[1], heel);

@@ -15,6 +15,7 @@
 #include "planner/configuration.h"
 #include "planner/move.h"
 #include "planner/pile.h"
+#include "planner/troupe.h"
 
 namespace liondance::anim {
 
@@ -161,13 +162,12 @@ struct PerformanceSearch {
   std::vector<double> plant_yaws;               // per plant
 };
 
-// The part of a performance its checks sample (the rehearsal, the quality report, the searches'
-// own checks): [begin, begin + seconds]. The stance held before the first step and after the
-// last changes only with the lion head's nod, which repeats every beat, so of a lead-in longer
-// than Performance::kHeldBeatsChecked (+1) only its last whole beats are sampled, and of such a
-// hold its first: a check's work follows the steps, not the shot's length. Leaving out whole
-// beats keeps the nod's phase: the samples are those of the same shot with a shorter lead-in
-// and hold.
+// The part of a performance its checks sample (the quality report, the searches' own checks):
+// [begin, begin + seconds]. The stance held before the first step and after the last changes only
+// with the lion head's nod, which repeats every beat, so of a lead-in longer than
+// Performance::kHeldBeatsChecked (+1) only its last whole beats are sampled, and of such a hold its
+// first: a check's work follows the steps, not the shot's length. Leaving out whole beats keeps the
+// nod's phase: the samples are those of the same shot with a shorter lead-in and hold.
 struct CheckSpan {
   double begin = 0.0;
   double seconds = 0.0;
@@ -263,10 +263,26 @@ class Performance {
   void build_actions();
   void build_swings();
 
+  // Where the dancers' feet midpoints stand at a moment (blended over a move as the trunks are):
+  // their separation, the head dancer's plates above the tail dancer's, and each one's plates.
+  struct Footing {
+    double separation = 0.0;
+    double dz = 0.0;
+    std::array<double, 2> plates{};
+  };
+  Footing footing(Located at) const;
+  // How far dancer d is into a jump's flight, 0 standing to 1 in the air (C2 but at the push's
+  // start and the absorption's end, where it is C1).
+  double airborne(int d, Located at, double t) const;
+
   planner::Piles piles_;
   std::vector<planner::Configuration> configurations_;
   Rhythm rhythm_;
   std::array<Skeleton, 2> skeletons_;
+  // The performers as the planner sees them (planner/troupe.h), at the skeletons' heights: the
+  // grip model the dancers' hips are posed for.
+  planner::Troupe troupe_;
+  planner::GripReach grip_;
   std::vector<double> facing_;                // lion heading per configuration (unwrapped)
   std::vector<std::array<int, 4>> plant_of_;  // per configuration, each leg's plant
   std::vector<Plant> plants_;

@@ -7,6 +7,7 @@
 
 #include "anim/ik.h"
 #include "anim/posture.h"
+#include "planner/troupe.h"
 
 namespace liondance::anim::posture {
 
@@ -19,8 +20,11 @@ constexpr Vec3 kLionHeadAnchor{0.38, 0.0, 0.52};
 constexpr Vec3 kHandle{-0.08, 0.15, -0.16};
 // Tail dancer's reach is kept inside [0, kGripMax] of its arm's length (soft limit from
 // kGripSoft).
-constexpr double kGripSoft = 0.88;
-constexpr double kGripMax = 0.98;
+constexpr double kGripSoft = 0.93;
+constexpr double kGripMax = 0.99;
+// ... and outside kGripNear of it (the elbow then bends about 138 degrees at most, of its 150).
+constexpr double kGripNear = 0.38;
+constexpr double kGripNearSoft = 0.02;
 // The grips: the back of the head dancer's belt, 41 degrees either side of the spine (direction
 // (-0.75, +-0.66) round the waist), nearer the tail dancer than the flanks and level with its
 // hands when it bends; higher, the chest's capsule would push the hands off.
@@ -64,9 +68,9 @@ KeyPosture mix(const KeyPosture& a, const KeyPosture& b, double s) {
   return k;
 }
 
-double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sole,
-                        const std::array<double, 2>& yaw, const std::array<double, 2>& relax,
-                        const std::array<double, 2>& drop) {
+PelvisBounds constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sole,
+                              const std::array<double, 2>& yaw, const std::array<double, 2>& relax,
+                              const std::array<double, 2>& drop) {
   const Quat rp = pelvis_rotation(k);
   const double far = kLegFar * s.leg();
   std::array<Vec3, 2> ankle, hip;
@@ -104,8 +108,9 @@ double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3,
     }
   }
   k.pelvis.z = smooth_min(smooth_max(k.pelvis.z, z_near, kLegSoft), z_far, kLegSoft);
-  // The height the pelvis may still sink to: smax(z, it) = z where the constraint left it.
-  return std::min(z_near, z_far - kLegSoft) - kLegSoft;
+  // The heights the pelvis may still move to: down to where smax(z, low) = z, up to a soft
+  // width short of the legs' reach.
+  return {std::min(z_near, z_far - kLegSoft) - kLegSoft, z_far - kLegSoft};
 }
 
 Transform chest_world(const Skeleton& s, const KeyPosture& k) {
@@ -132,6 +137,12 @@ namespace {
 void soft_reach(Vec3 shoulder, double reach, Vec3& target) {
   const Vec3 d = target - shoulder;
   const double r = length(d);
+  // Not so near that the elbow folds past its range either.
+  const double near = kGripNear * reach;
+  if (r < near + kGripNearSoft && r > 1e-9) {
+    target = shoulder + (smooth_max(r, near, kGripNearSoft) / r) * d;
+    return;
+  }
   const double r0 = kGripSoft * reach, w = (kGripMax - kGripSoft) * reach;
   if (r <= r0) return;
   const double x = (r - r0) / w;
@@ -141,16 +152,16 @@ void soft_reach(Vec3 shoulder, double reach, Vec3& target) {
 
 // Tail trunk, per frame (docs/anim.md, "Tail posture"): the tail dancer bends forward beyond its
 // key's bend where its hands would not reach the grips (how low it sits is the key search's).
-//  1. Bend: the extra bend e is shared like the key's (kTailPelvisShare at the hips, the rest in
-//     the chest; the head looks up by kTailHeadShare of it). With R(e) = max_side |S_side(e) -
-//     G_side| (shoulder to grip) and want = kGripFit x arm: e_m = argmin R on [-bend, kBendMax -
-//     bend] (golden section, 40 fixed rounds); e* = the smallest root of R(e) = want in [-bend,
-//     e_m] (bisection, 40 rounds) when R(e_m) <= want, else e_m; e = smin(smax(e*, 0),
+//  1. Bend: the extra bend e goes to the hips as far as they comfortably flex, the rest to the
+//     chest (bend_trunk; the head looks up by kTailHeadShare of it). With R(e) = max_side
+//     |S_side(e) - G_side| (shoulder to grip) and want = kGripFit x arm: e_m = argmin R on [-bend,
+//     kBendMax - bend] (golden section, 40 fixed rounds); e* = the smallest root of R(e) = want in
+//     [-bend, e_m] (bisection, 40 rounds) when R(e_m) <= want, else e_m; e = smin(smax(e*, 0),
 //     kBendMax - bend) (C1, width kBendSoft).
 constexpr double kGripFit = 0.85;
 constexpr double kTailPelvisShare = 0.35;
 constexpr double kTailHeadShare = -0.55;
-constexpr double kBendMax = 90.0 * kDegree;  // trunk pitch, pelvis + chest
+constexpr double kBendMax = 105.0 * kDegree;  // trunk pitch, pelvis + chest
 constexpr double kBendSoft = 4.0 * kDegree;
 constexpr double kArmFlexMax = 150.0 * kDegree;
 // Golden section and bisection rounds: resolution ~1e-7 degrees, so that the bend is smooth in t
@@ -180,16 +191,25 @@ void aim_tail_chest(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 
 }
 }  // namespace
 
-void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips) {
+double grip_hand(const Skeleton& tail) {
+  return planner::Proportions::kGripHand * tail.height;
+}
+
+KeyPosture bend_trunk(KeyPosture k, double e, double hip_room) {
+  // A bend forward goes to the hips first, as far as they comfortably flex (a flat back reaches
+  // furthest), the rest to the spine; a straightening is shared as the key's bend is.
+  const double at_hips = e > 0.0 ? soft_cap(e, hip_room) : kTailPelvisShare * e;
+  k.pelvis_pitch += at_hips;
+  k.chest_pitch += e - at_hips;
+  k.head_pitch += kTailHeadShare * e;
+  return k;
+}
+
+void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips,
+                    double hip_room) {
   aim_tail_chest(tail, k, grips);
   const double bend = k.pelvis_pitch + k.chest_pitch;
-  auto bent = [&](double e) {
-    KeyPosture q = k;
-    q.pelvis_pitch += kTailPelvisShare * e;
-    q.chest_pitch += (1.0 - kTailPelvisShare) * e;
-    q.head_pitch += kTailHeadShare * e;
-    return q;
-  };
+  auto bent = [&](double e) { return bend_trunk(k, e, hip_room); };
   // Reach, plus a penalty where the arm would have to point up past the head along the bent
   // trunk (shoulder flexion phi = atan2(x, -z) of the shoulder-grip direction in the chest
   // frame beyond kArmFlexMax).
@@ -205,7 +225,7 @@ void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 
     }
     return r;
   };
-  const double want = kGripFit * tail.arm();
+  const double want = kGripFit * tail.arm() + grip_hand(tail);
   const double e_lo = -bend, e_hi = kBendMax - bend;
   // Reached already kBendSoft before the key's bend: then e* <= -kBendSoft and e = 0 exactly.
   if (reach(-kBendSoft) <= want) return;
@@ -271,6 +291,20 @@ constexpr double kHipFlexComfort = 105.0 * kDegree;  // the limit is 125
 constexpr double kHipAbdComfort = 46.0 * kDegree;    // the limit is 60
 constexpr double kHipSoft = 6.0 * kDegree;
 }  // namespace
+
+double hip_room(const Skeleton& s, const KeyPosture& k, const std::array<Vec3, 2>& sole,
+                const std::array<double, 2>& yaw) {
+  const Quat rp = pelvis_rotation(k);
+  double flex = -kInf;
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 hip = k.pelvis + rotate(rp, s.offsets[side == 0 ? kLHip : kRHip]);
+    const Vec3 ankle = ankle_for(s, sole[side], yaw[side]);
+    const Vec3 pole = knee_pole(hip, ankle, s.thigh(), s.shank(), yaw[side]);
+    const TwoBoneSolution leg = solve_two_bone(hip, ankle, s.thigh(), s.shank(), pole, 1.0);
+    flex = std::max(flex, -euler_yxz(conjugate(rp) * leg.upper).x);
+  }
+  return std::max(0.0, kHipFlexComfort - kHipSoft - flex);
+}
 
 void guard_hips(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sole,
                 const std::array<double, 2>& yaw) {
@@ -373,14 +407,18 @@ void tail_arm_targets(const Skeleton& tail, const KeyPosture& k, const std::arra
   gap = 0.0;
   const Vec3 left = rotate(rot_z(k.yaw), {0.0, 1.0, 0.0});
   const double hand_r = hand_radius(tail);
+  const double hand = grip_hand(tail);
   for (int side = 0; side < 2; ++side) {
     const Vec3 shoulder = chest.apply(tail.offsets[side == 0 ? kLShoulder : kRShoulder]);
-    t.hand[side] = grips[side];
+    // The closed hand's middle on the grip: the wrist a hand's length short of it.
+    const Vec3 along = normalize(grips[side] - shoulder, {0.0, 0.0, -1.0});
+    const Vec3 wanted = grips[side] - hand * along;
+    t.hand[side] = wanted;
     soft_reach(shoulder, tail.arm(), t.hand[side]);
     t.hand[side] =
         shoulder + rotate(chest.rotation,
                           flex_limited(rotate(conjugate(chest.rotation), t.hand[side] - shoulder)));
-    gap = std::max(gap, length(grips[side] - t.hand[side]));
+    gap = std::max(gap, length(wanted - t.hand[side]));
     t.hand[side] = clear_of(head_body, hand_r, t.hand[side]);
     t.elbow_pole[side] = clear_arm(tail, head_body, shoulder, t.hand[side],
                                    Vec3{0.0, 0.0, -1.0} + (side == 0 ? 0.6 : -0.6) * left);

@@ -85,11 +85,16 @@ int pose_dancer(const Skeleton& s, const KeyPosture& k, const Targets& t, Pose& 
 
 // Trunk and arms (posture.cpp) -----------------------------------------------------------------
 
+// The pelvis heights the legs allow: from the lowest it may still sink to, to the highest.
+struct PelvisBounds {
+  double low = -kInf;
+  double high = kInf;
+};
 // Moves the pelvis so that every leg's hip-ankle distance stays inside its bounds (relax: each
-// foot's swing relax, drop: its swing's drop). Returns the height the pelvis may still sink to.
-double constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sole,
-                        const std::array<double, 2>& yaw, const std::array<double, 2>& relax,
-                        const std::array<double, 2>& drop);
+// foot's swing relax, drop: its swing's drop), and returns those bounds.
+PelvisBounds constrain_pelvis(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sole,
+                              const std::array<double, 2>& yaw, const std::array<double, 2>& relax,
+                              const std::array<double, 2>& drop);
 // The world transform of the chest for a trunk posture (no limbs needed).
 Transform chest_world(const Skeleton& s, const KeyPosture& k);
 // Pitches and rolls the pelvis back where a hip would flex or spread too far, the chest taking
@@ -99,12 +104,30 @@ void guard_hips(const Skeleton& s, KeyPosture& k, const std::array<Vec3, 2>& sol
 // Grip points on the head dancer's waist, for its pelvis transform.
 std::array<Vec3, 2> grip_points(const Skeleton& head, const Skeleton& tail,
                                 const Transform& head_pelvis);
+// The wrist to the middle of the closed hand that holds the belt (the performers' proportion).
+double grip_hand(const Skeleton& tail);
+// How much further the pelvis may pitch forward before a hip flexes past its comfort, radians.
+double hip_room(const Skeleton& s, const KeyPosture& k, const std::array<Vec3, 2>& sole,
+                const std::array<double, 2>& yaw);
+// The tail dancer's trunk bent forward by e beyond its key (e < 0 straightens it): the hips take
+// up to `hip_room` of it, the spine the rest; the head looks up.
+KeyPosture bend_trunk(KeyPosture k, double e, double hip_room);
 // The tail dancer bends forward beyond its key's bend where its hands would not reach.
-void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips);
-// The tail dancer's hand targets on the grips (within reach, clear of the head dancer); `gap`
-// gets how far they stop short.
+void fit_tail_trunk(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips,
+                    double hip_room);
+
+// The tail dancer's wrists a closed hand short of the grips (within reach, clear of the head
+// dancer); `gap` gets how far the hands stop short.
 void tail_arm_targets(const Skeleton& tail, const KeyPosture& k, const std::array<Vec3, 2>& grips,
                       const Body& head_body, Targets& t, double& gap);
+// The grip by construction (grip.cpp): the head dancer's hips inside the band the planner's grip
+// model assumes (`low`, `high`: heights over its plates `plates`), and the tail dancer's hips
+// lowered (raised) within its band and what its legs allow where its hands would not reach a low
+// (high) belt from where its legs put them.
+void keep_hips_in_band(KeyPosture& k, double plates, double low, double high);
+void hips_to_the_belt(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips,
+                      double plates, double low, double high, PelvisBounds legs, double hip_room);
+
 // The lion-head prop for the head dancer's trunk, `beats` into the shot.
 Transform lion_head(const Skeleton& head, const KeyPosture& k, double beats, double exaggeration);
 // The head dancer's hands on the lion head's handles.

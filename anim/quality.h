@@ -52,13 +52,13 @@ struct QualityReport {
   // Share of the samples where they stop more than kGripOffMm short (the hands visibly off).
   double grip_off_fraction = 0.0;
   static constexpr double kGripOffMm = 50.0;
-  // The one test for "the hands are off the waist" (the report and the rehearsal share it).
+  // The one test for "the hands are off the waist".
   static bool hands_off_waist(const DancerPoses& p) { return 1e3 * p.grip_gap > kGripOffMm; }
 
   // Smoothness
   double max_joint_jerk = 0.0;  // m/s^3, world joint positions (third differences)
   // A pop: a joint jerking harder than this from one 96 Hz sample to the next (a knee flipping,
-  // a trunk jumping between two fits) is faulty; smooth stepping stays under about 110,000.
+  // a trunk jumping between two fits) is faulty.
   static constexpr double kPopJerk = 150000.0;
   // Dimensionless squared jerk of each swinging sole, (T^5 / L^2) * integral |x'''|^2 dt
   // (T duration, L path length; 720 for a straight minimum-jerk move).

@@ -22,7 +22,7 @@ struct Rhythm {
   double settle = 0.15;
   // The lion's jump: the tail dancer leaves this share of the head dancer's flight after it (the
   // planner checks the flight with the same lag, planner::Limits::lion_jump_lag).
-  double lion_jump_lag = 0.15;
+  double lion_jump_lag = 0.0;
   double lead_in_beats = 2.0;  // standing in the start stance before the first step
   double hold_beats = 2.0;     // standing in the goal stance after the last one
 

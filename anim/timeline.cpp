@@ -27,12 +27,15 @@ constexpr double kSharedGap = 0.004;
 constexpr double kPivotComfort = 20.0 * kDegree;
 constexpr double kPlateMargin = 0.002;  // a pivoting sole's corners stay this far inside the rim
 // A jump: the hips above the ankles at take-off and at landing (x leg length), the lowest the
-// crouch before and the absorption after take each dancer (the tail dancer carries no lion head
-// and crouches deeper), and how far the feet are drawn up mid-flight.
+// crouch before and the absorption after take each dancer (the head dancer inside its band, the
+// tail dancer about as deep, keeping its hands at the belt), and how far the feet are drawn up
+// mid-flight.
 constexpr double kTakeOffExtension = 0.86;
 constexpr double kLandingExtension = 0.88;
-constexpr std::array<double, 2> kJumpCrouch{0.74, 0.66};
+constexpr std::array<double, 2> kJumpCrouch{0.81, 0.78};
 constexpr double kTuck = 0.22;
+constexpr double kTakeOffRise = 0.10;  // the pelvis above its stance's key as it leaves and lands
+constexpr double kPhaseReach = 0.25;   // the push's and absorption's most across (x H / 1.75)
 constexpr double kLandingBack = 0.10;  // the pelvis lands behind the feet (x H / 1.75) ...
 // ... and its momentum carries it forward over them as it absorbs.
 constexpr double kFlightLift = 0.04;  // feet over other plates by the clearance and this
@@ -249,6 +252,8 @@ FlightPath Performance::flight_path(std::size_t i, int d) const {
   path.pelvis_land = flat(to_mid) - (kLandingBack * s.scale()) * along;
   path.pelvis_land.z = low_to + s.ankle_height() + kLandingExtension * s.leg();
   path.tuck = kTuck * s.leg();
+  path.rise = kTakeOffRise * s.scale();
+  path.phase_reach = kPhaseReach * s.scale();
   path.half_sole = 0.5 * std::hypot(s.foot_length(), s.foot_width());
   path.clearance = kClearance + kFlightLift;
   return path;
@@ -287,7 +292,6 @@ void Performance::build_timing() {
     std::array<FlightTiming, 2> timing{};
     for (int d = 0; d < 2; ++d) {
       if (configurations_[i + 1][2 * d] == configurations_[i][2 * d]) continue;
-      const Skeleton& s = skeletons_[d];
       Flight f;
       f.step = int(i);
       f.dancer = d;
@@ -296,11 +300,20 @@ void Performance::build_timing() {
         f.to[side] = configurations_[i + 1][2 * d + side];
       }
       f.path = flight_path(i, d);
-      const double airtime = flight_airtime(f.path, piles_, f.from, f.to, &f.corridor);
-      timing[d] = flight_timing(f.path, airtime, (kTakeOffExtension - kJumpCrouch[d]) * s.leg(),
-                                (kLandingExtension - kJumpCrouch[d]) * s.leg());
+      timing[d].airtime = flight_airtime(f.path, piles_, f.from, f.to, &f.corridor);
       tr.flight[d] = int(flights_.size());
       flights_.push_back(std::move(f));
+    }
+    // In the lion's jump both dancers fly as long, the tail dancer a fixed share of the flight
+    // behind: the stances between are those the planner checks the flight at.
+    if (tr.kind == planner::MoveKind::kLionJump)
+      timing[0].airtime = timing[1].airtime = std::max(timing[0].airtime, timing[1].airtime);
+    for (int d = 0; d < 2; ++d) {
+      if (tr.flight[d] < 0) continue;
+      const double leg = skeletons_[d].leg();
+      timing[d] = flight_timing(flights_[tr.flight[d]].path, timing[d].airtime,
+                                (kTakeOffExtension - kJumpCrouch[d]) * leg,
+                                (kLandingExtension - kJumpCrouch[d]) * leg);
     }
     // Take-off times from the transition's start: the head dancer leads the lion's jump, the
     // tail dancer leaving lion_jump_lag of the head dancer's flight after it.

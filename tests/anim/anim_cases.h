@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "anim/rehearsal.h"
 #include "planner/layout.h"
 #include "planner/search.h"
 #include "shot/shot.h"
@@ -32,8 +31,7 @@ inline planner::Limits paper_limits() {
   return limits;
 }
 
-// The planner's own plan with the paper's model and cost, unrehearsed: an animator regression
-// shows here instead of being planned round.
+// The planner's own plan with the paper's model and cost: the widest, most uneven stances.
 inline PlanCase plan_case(planner::LayoutKind kind, std::uint64_t seed) {
   PlanCase c;
   c.name = std::string(planner::layout_name(kind)) + " seed " + std::to_string(seed);
@@ -43,18 +41,14 @@ inline PlanCase plan_case(planner::LayoutKind kind, std::uint64_t seed) {
   return c;
 }
 
-// What a user gets: the plan with a shot file's default limits and costs (the dancers may
-// stand closer, the connection term on), rehearsed.
-struct ConnectedCase : PlanCase {
-  Rehearsal rehearsal;
-};
-inline ConnectedCase connected_case(planner::LayoutKind kind, std::uint64_t seed) {
-  ConnectedCase c;
+// What users get: the plan with a shot file's default limits and costs (the grip a legal
+// condition, L7; jumps), as the pipeline plans it (no rehearsal).
+inline PlanCase shot_case(planner::LayoutKind kind, std::uint64_t seed) {
+  PlanCase c;
   c.name = std::string(planner::layout_name(kind)) + " seed " + std::to_string(seed);
   c.layout = planner::generate_layout({kind, 0, seed, 0});
   planner::Planner planner(c.layout.piles, shot::shot_limits(), shot::shot_costs());
-  c.rehearsal = rehearse(planner, c.layout.start, c.layout.goal, {}, {});
-  c.plan = c.rehearsal.plan;
+  c.plan = planner.plan(c.layout.start, c.layout.goal);
   return c;
 }
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "anim/flight.h"
 #include "anim/performance.h"
@@ -130,6 +132,7 @@ TEST(Jump, JumpsUpAndDownLandFromAbove) {
 TEST(Jump, TheTailDancerLeapsAMomentAfterTheHeadDancer) {
   const Piles piles{{0.0, 0.0, 1.0}, {1.2, 0.0, 1.0}, {2.4, 0.0, 1.0}};
   Rhythm rhythm;
+  rhythm.lion_jump_lag = 0.15;
   const Performance perf(piles, {{{1, 1, 0, 0}}, {{2, 2, 1, 1}}}, rhythm);
   ASSERT_EQ(perf.transitions().size(), 1u);
   EXPECT_EQ(perf.transitions()[0].kind, MoveKind::kLionJump);
@@ -146,8 +149,69 @@ TEST(Jump, TheTailDancerLeapsAMomentAfterTheHeadDancer) {
   EXPECT_GT(t.on[0], h.off[0]) << "and lands on its plate once it has left";
   EXPECT_NEAR(h.on[0] - h.off[0], standing_long_jump(1.2, 0.0), 2e-3);
   EXPECT_NEAR(t.on[0] - t.off[0], standing_long_jump(1.2, 0.0), 2e-3);
+  // The grip is not barred here: the planner checks the flight with its own lag (none by
+  // default), and this one leaves the tail dancer a tenth of the jump behind mid-flight.
   const QualityReport r = measure_quality(perf);
   expect_clean(r, "lion's jump");
+}
+
+// With the planner's lag (none by default) the dancers fly together, the tail dancer's hands on
+// the head dancer's belt from the crouch to the landing.
+TEST(Jump, TheHandsStayOnTheBeltThroughTheLionsJump) {
+  const Piles piles{{0.0, 0.0, 1.0}, {1.2, 0.0, 1.0}, {2.4, 0.0, 1.0}};
+  const Performance perf(piles, {{{1, 1, 0, 0}}, {{2, 2, 1, 1}}});
+  ASSERT_EQ(perf.flights().size(), 2u);
+  const Flight& head = perf.flights()[perf.transitions()[0].flight[kHeadDancer]];
+  double widest = 0.0;
+  int in_air = 0;
+  for (double t = head.t_begin; t <= head.t_end; t += 1.0 / 480.0) {
+    const DancerPoses p = perf.pose_at(t);
+    widest = std::max(widest, p.grip_gap);
+    in_air += !p.feet[0].planted && !p.feet[2].planted;
+  }
+  EXPECT_GT(in_air, 100);
+  EXPECT_LE(widest, 0.005);
+  const QualityReport r = measure_quality(perf);
+  expect_clean(r, "lion's jump");
+  EXPECT_EQ(r.grip_off_fraction, 0.0);
+}
+
+// The lion turns round its tail dancer, whose feet stay on their plates: they pivot on their
+// balls as the lion turns 60 degrees, the toe-edge locks never moving, the soles on the plates.
+TEST(Pivot, PlantedFeetTurnWithTheLion) {
+  Piles piles{{0.0, 0.25, 1.0}, {0.0, -0.25, 1.0}};  // the tail dancer's plates
+  for (int k = 0; k <= 4; ++k) {
+    const double a = 20.0 * k * kDegree;
+    piles.push_back({1.1 * std::cos(a), 1.1 * std::sin(a), 1.0});  // 2 + k
+  }
+  std::vector<Configuration> plan{{{3, 2, 0, 1}}};
+  for (int k = 1; k <= 3; ++k) {
+    Configuration q = plan.back();
+    q[0] = planner::PileIndex(3 + k);  // the leading (left) foot on
+    plan.push_back(q);
+    q[1] = planner::PileIndex(2 + k);  // the trailing one after it
+    plan.push_back(q);
+  }
+  const Performance perf(piles, plan);
+  const Plant& left = perf.plants()[2];
+  ASSERT_EQ(left.leg, planner::kTailLeft);
+  ASSERT_EQ(left.t_lift, std::numeric_limits<double>::infinity()) << "never lifts";
+  double lo = 1e9, hi = -1e9;
+  const Skeleton& s = perf.skeleton(kTailDancer);
+  for (double t = 0.0; t <= perf.duration(); t += 1.0 / 96.0) {
+    const DancerPoses p = perf.pose_at(t);
+    const FootState& f = p.feet[planner::kTailLeft];
+    ASSERT_TRUE(f.planted);
+    lo = std::min(lo, f.yaw);
+    hi = std::max(hi, f.yaw);
+    EXPECT_LT(distance(p.world[kTailDancer][kLAnkle].apply(toe_offset(s)), left.toe), 1e-9)
+        << "t " << t;
+  }
+  // The lion turns 60 degrees; the foot follows beyond 20 degrees either side of its heading.
+  EXPECT_GT(hi - lo, 15.0 * kDegree);
+  const QualityReport r = measure_quality(perf);
+  expect_clean(r, "turn round the tail dancer");
+  EXPECT_EQ(r.grip_off_fraction, 0.0);
 }
 
 }  // namespace

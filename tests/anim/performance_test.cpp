@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "anim/quality.h"
+#include "planner/troupe.h"
 #include "tests/anim/anim_cases.h"
 
 namespace liondance::anim {
@@ -189,6 +190,8 @@ TEST(Performance, ASwingingFootStaysFurtherUnderTheHipOnAStepDown) {
   auto step_to = [](double height) {
     Piles piles = stance_piles(0.5);
     piles.push_back({1.8, 0.25, height});  // 4: where the head-left foot goes
+    // The tail dancer near enough that the head dancer need not sit back for the grip.
+    piles[2].x = piles[3].x = 0.3;
     return Performance(piles, {{{0, 1, 2, 3}}, {{4, 1, 2, 3}}});
   };
   const Performance level = step_to(1.0), down = step_to(0.7);
@@ -322,12 +325,14 @@ TEST(Performance, AnchorsFollowTheDancers) {
     EXPECT_GT(local.z, 0.3);
     EXPECT_EQ(a.head_left_shoulder, p.world[0][kLShoulder].translation);
     EXPECT_EQ(a.tail_pelvis, p.world[1][kPelvis]);
-    // Grips on the head dancer's waist; the tail dancer's hands on them when within reach.
+    // Grips on the head dancer's waist; the tail dancer's closed hands on them when within
+    // reach, the wrists a hand's length short.
+    const double hand_length = planner::Proportions::kGripHand * perf.skeleton(1).height;
     for (int side = 0; side < 2; ++side) {
       const Vec3 g = inverse(p.world[0][kPelvis]).apply(a.grip[side]);
       EXPECT_LT(g.x, 0.0) << "behind the waist";
-      const Vec3 hand = p.world[1][side == 0 ? kLHand : kRHand].translation;
-      EXPECT_NEAR(distance(hand, a.grip[side]), 0.0, p.grip_gap + 1e-9);
+      const Vec3 wrist = p.world[1][side == 0 ? kLHand : kRHand].translation;
+      EXPECT_NEAR(distance(wrist, a.grip[side]), hand_length, p.grip_gap + 1e-6);
     }
     // The tail point is behind the tail dancer.
     EXPECT_LT(inverse(a.tail_pelvis).apply(a.tail_point).x, 0.0);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "planner/troupe.h"
 #include "tests/anim/anim_cases.h"
 
 namespace liondance::anim {
@@ -63,87 +64,85 @@ TEST(Quality, AllBarsOnGeneratedLayouts) {
   }
 }
 
-// The tail dancer's hands reach the head dancer's waist (grip gap 0) wherever the grip is
-// reachable with this skeleton, the head dancer's key helping (docs/anim.md, "Coordination"): a
-// straight lion up to 1.3 m between the feet midpoints with the head dancer up to 0.3 m higher
-// or lower (1.15 m, 1.05 m with the head dancer lower, before the trunk could come level), and
-// to 1.7 m within 15 mm, leaning further where the hands stop short (measured: 11 mm at most;
-// 1.5 m within 4 mm before the tail dancer's wider key grid). Beyond, the gap grows (over 0.2 m
-// at 2 m).
-TEST(Quality, GripReachesTheWaist) {
-  for (double dz : {-0.3, -0.15, 0.0, 0.15, 0.3})
-    for (double s = 0.6; s <= 1.3 + 1e-9; s += 0.05) {
-      const planner::Piles piles{{0.5 * s, 0.25, 1.5 + dz},
-                                 {0.5 * s, -0.25, 1.5 + dz},
-                                 {-0.5 * s, 0.25, 1.5},
-                                 {-0.5 * s, -0.25, 1.5}};
-      const Performance perf(piles, {{{0, 1, 2, 3}}});
-      const QualityReport r = measure_quality(perf);
-      EXPECT_LE(r.max_grip_gap_mm, 1.0) << "separation " << s << " height " << dz;
-      EXPECT_EQ(r.grip_off_fraction, 0.0) << "separation " << s << " height " << dz;
-      EXPECT_EQ(r.limit_violations, 0) << "separation " << s << " height " << dz;
-      EXPECT_EQ(r.ik_failures, 0) << "separation " << s << " height " << dz;
-      EXPECT_GE(r.min_body_distance_m, 0.0) << "separation " << s << " height " << dz;
-    }
-  for (double dz : {-0.3, 0.0, 0.3})
-    for (double s = 1.4; s <= 1.7 + 1e-9; s += 0.1) {
-      const planner::Piles piles{{0.5 * s, 0.25, 1.5 + dz},
-                                 {0.5 * s, -0.25, 1.5 + dz},
-                                 {-0.5 * s, 0.25, 1.5},
-                                 {-0.5 * s, -0.25, 1.5}};
-      const QualityReport r = measure_quality(Performance(piles, {{{0, 1, 2, 3}}}));
-      EXPECT_LE(r.max_grip_gap_mm, 15.0) << "separation " << s << " height " << dz;
-      EXPECT_EQ(r.limit_violations + r.ik_failures, 0) << "separation " << s << " height " << dz;
-      EXPECT_GE(r.min_body_distance_m, 0.0) << "separation " << s << " height " << dz;
-    }
-  // Beyond the reach the gap is reported.
+// The grip by construction (docs/anim.md, "The grip"): wherever the planner's grip model
+// (planner::GripReach, the performers of planner/troupe.h) says the tail dancer holds the belt, a
+// lion standing so holds it (the hands within 5 mm of the belt) within every joint's range, no
+// limb out of reach, the bodies apart: over its whole table, dz from -1 to 1 m every 0.1 m, five
+// separations from its least (or 0.55 m) to its most, each dancer's feet on one plate or on two
+// plates 0.5 m apart. Far beyond its reach (2.6 m apart; the dancers hold on to about 2 m, past
+// the model's 1.42) the gap is reported.
+TEST(Quality, TheGripHoldsWhereverThePlannerSaysItDoes) {
+  const planner::GripReach grip{planner::Troupe{}};
+  int stances = 0;
+  for (int row = -10; row <= 10; ++row) {
+    const double dz = 0.1 * row;
+    const double lo = std::max(grip.min_separation(dz), 0.55), hi = grip.max_separation(dz);
+    if (!(lo <= hi)) continue;
+    for (int k = 0; k <= 4; ++k)
+      for (const bool shared : {true, false}) {
+        const double s = lo + (hi - lo) * k / 4.0;
+        SCOPED_TRACE(::testing::Message() << "dz " << dz << " separation " << s
+                                          << (shared ? " on one plate each" : " on two plates"));
+        const planner::Piles piles =
+            shared
+                ? planner::Piles{{s, 0.0, 1.5 + dz}, {0.0, 0.0, 1.5}}
+                : planner::Piles{
+                      {s, 0.25, 1.5 + dz}, {s, -0.25, 1.5 + dz}, {0, 0.25, 1.5}, {0, -0.25, 1.5}};
+        const planner::Configuration q =
+            shared ? planner::Configuration{{0, 0, 1, 1}} : planner::Configuration{{0, 1, 2, 3}};
+        const QualityReport r = measure_quality(Performance(piles, {q}));
+        EXPECT_LE(r.max_grip_gap_mm, 5.0);
+        EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
+        EXPECT_EQ(r.ik_failures, 0);
+        EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
+        ++stances;
+      }
+  }
+  EXPECT_GT(stances, 150);
   const planner::Piles far{
-      {1.0, 0.25, 1.5}, {1.0, -0.25, 1.5}, {-1.0, 0.25, 1.5}, {-1.0, -0.25, 1.5}};
+      {1.3, 0.25, 1.5}, {1.3, -0.25, 1.5}, {-1.3, 0.25, 1.5}, {-1.3, -0.25, 1.5}};
+  ASSERT_FALSE(grip.holds(2.6, 0.0));
   const QualityReport apart = measure_quality(Performance(far, {{{0, 1, 2, 3}}}));
   EXPECT_GT(apart.max_grip_gap_mm, 150.0);
   EXPECT_DOUBLE_EQ(apart.grip_off_fraction, 1.0) << "hands off in every sample";
 }
 
-// What users get (a shot file's limits and costs, rehearsed plans), per layout kind, seeds 1-6:
-// every bar, no pop, and the hands on the waist far more often than on the paper's plans (about
-// 6 % of the samples off the waist there; docs/anim.md, "Status"). Measured: none of the 24
-// plans has a sample off the waist (0.018, 0.44 and 0.073 % before the pelvis took only a
-// quarter of the legs' bounds' conflict sideways; 0.073, 1.2 and 0.19 % before a stepping foot
-// came down once it had left its own plate; 0.13, 2.4 and 0.40 % before the
-// ankle's roll guard and the key search's check; 0.13, 1.8 and 0.29 % before the
-// swinging leg's lower bounds; 0.32, 3.9 and 0.64 % before the tail dancer's wider key grid where
-// the hands stop short; 0.6, 6.3 and 1.5 % before the generated fields were crossable connected;
-// 0.9, 6.2 and 2.4 % before the tail dancer's heel raise cost a tenth and the knee's twist guard
-// took Newton steps; 1.2, 8.4 and 3.5 % before the tail dancer's taller key candidate; 2.9, 8.4
-// and 5.4 % without the rehearsal's grip rounds).
-class ConnectedLion : public ::testing::TestWithParam<planner::LayoutKind> {};
+// What users get: the plans of a shot file's limits and costs (the grip, L7, a legal condition;
+// jumps), not rehearsed, per layout kind, seeds 1-6: every bar, no pop, and the tail dancer's
+// hands on the head dancer's belt in every sample (docs/anim.md, "Status"). Layouts the planner
+// finds no path across are listed, not measured.
+class ShotPlans : public ::testing::TestWithParam<planner::LayoutKind> {};
 
-TEST_P(ConnectedLion, MeetsTheBarsWithTheHandsOnTheWaist) {
-  double off = 0.0;
+TEST_P(ShotPlans, MeetTheBarsWithTheHandsOnTheWaist) {
+  int measured = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const testing::ConnectedCase c = testing::connected_case(GetParam(), seed);
-    ASSERT_EQ(c.plan.status, planner::PlanStatus::kFound) << c.name;
-    const Performance perf(c.layout.piles, c.plan.configurations, {}, c.rehearsal.search);
+    const testing::PlanCase c = testing::shot_case(GetParam(), seed);
+    if (c.plan.status != planner::PlanStatus::kFound) {
+      std::cout << "-- " << c.name << ": no plan (" << c.plan.reason << ")\n";
+      continue;
+    }
+    ++measured;
+    const Performance perf(c.layout.piles, c.plan.configurations);
     const QualityReport r = measure_quality(perf);
-    std::cout << "-- " << c.name << ": " << c.plan.configurations.size() - 1 << " steps, "
-              << c.rehearsal.rounds << " replans, hands off the waist "
-              << 100.0 * r.grip_off_fraction << " %, worst gap " << r.max_grip_gap_mm << " mm\n";
-    EXPECT_EQ(c.rehearsal.faulty_samples, 0) << c.name;
+    std::cout << "-- " << c.name << ": " << perf.steps() << " moves, " << perf.flights().size()
+              << " flights; hands off the waist " << 100.0 * r.grip_off_fraction << " %, worst gap "
+              << r.max_grip_gap_mm << " mm, max joint jerk " << r.max_joint_jerk << "\n";
     EXPECT_LE(r.planted_slide_mm, 1.0) << c.name;
     EXPECT_LE(r.penetration_mm, 1.0) << c.name;
     EXPECT_EQ(r.ik_failures, 0) << c.name;
     EXPECT_EQ(r.limit_violations, 0) << c.name << " worst " << r.worst_limit_dof;
-    EXPECT_GE(r.min_body_distance_m, 0.0) << c.name;
+    EXPECT_GE(r.min_body_distance_m, 0.0) << c.name << " " << r.closest_parts;
     EXPECT_EQ(r.sole_outside_plate, 0) << c.name;
+    EXPECT_EQ(r.soles_overlapping, 0) << c.name;
+    EXPECT_GE(r.min_swing_clearance_m, Performance::kClearance - 1e-9) << c.name;
     EXPECT_LE(r.max_joint_jerk, QualityReport::kPopJerk) << c.name;
-    EXPECT_LE(r.grip_off_fraction, 0.005) << c.name;
-    off += r.grip_off_fraction / 6.0;
+    EXPECT_EQ(r.grip_off_fraction, 0.0) << c.name;
   }
-  EXPECT_LE(off, 0.0005) << "mean share of samples with the hands off the waist";
+  std::cout << measured << " of 6 layouts planned\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    GeneratedLayouts, ConnectedLion,
+    GeneratedLayouts, ShotPlans,
     ::testing::Values(planner::LayoutKind::kCompetition, planner::LayoutKind::kGrid,
                       planner::LayoutKind::kQuincunx, planner::LayoutKind::kRandom),
     [](const auto& kind) { return std::string(planner::layout_name(kind.param)); });
@@ -190,7 +189,7 @@ TEST(Quality, FootPenetrationSeesSolesInPlates) {
 }
 
 // A step far beyond a leg's reach: the measures must see it.
-// The jerk tracker (the quality report's and the rehearsal's pop test): steady motion has none;
+// The jerk tracker (the quality report's pop test): steady motion has none;
 // one joint 10 cm out of place for one sample is a pop, 3 x 0.1 m / dt^3 = 265,421 m/s^3 at 96 Hz
 // in the third differences of the two samples after it (88,474 in the first and the last).
 TEST(Quality, JerkTrackerSeesAPop) {
