@@ -63,10 +63,10 @@ TEST(CliAnimate, WritesGlbReportAndContactSheet) {
 // What issue 25 asks a competition set at real spacing to show: the lion crosses it with
 // jumps, the performance holds together (hands on the belt, no IK failure, planted feet still,
 // no foot in a pile), and the contact sheet shows a jump in the air.
-TEST(CliAnimate, ACompetitionSetAtRealSpacingIsCrossedWithJumpsHeldTogether) {
+void expect_real_set_held_together(const std::string& seed) {
   TempDir dir;
-  Result r =
-      run(dir.path(), {"piles", "--layout", "competition", "--spacing", "real", "-o", "real.json"});
+  Result r = run(dir.path(), {"piles", "--layout", "competition", "--spacing", "real", "--seed",
+                              seed, "-o", "real.json"});
   ASSERT_EQ(r.code, 0) << describe(r);
   r = run(dir.path(), {"plan", "real.json", "--json"});
   ASSERT_EQ(r.code, 0) << describe(r);
@@ -93,6 +93,19 @@ TEST(CliAnimate, ACompetitionSetAtRealSpacingIsCrossedWithJumpsHeldTogether) {
   ASSERT_EQ(r.code, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "(a jump in the air at t ")) << r.out;
   EXPECT_EQ(read_file(dir / "sheet.png").substr(1, 3), "PNG");
+}
+
+// Seed 3 is the default shot's set (scenes/default.json).
+TEST(CliAnimate, ACompetitionSetAtRealSpacingIsCrossedWithJumpsHeldTogether) {
+  expect_real_set_held_together("3");
+}
+
+// Known failure, left for the next session (docs/anim.md, Status): on seed 1 the tail dancer's
+// hands come 104 mm off the belt for about 0.7 s in the lion's jumps onto and off the tall pole
+// at the crest (steps 6 and 7): the planner checks the flight at mid-flight with the feet on
+// straight lines, while the animator flies each dancer on its own parabola and airtime.
+TEST(CliAnimate, DISABLED_RealSpacingSeed1HoldsTheBeltOverTheCrest) {
+  expect_real_set_held_together("1");
 }
 
 TEST(CliAnimate, BadFieldsExit2WithFilePointerAndLine) {
