@@ -90,7 +90,7 @@ bool shared(const Configuration& q, int dancer) {
 }
 
 std::string grip_detail(const GripReach& grip, double separation, double dz) {
-  const std::string where = format_text(" with the head dancer's plates %.3f m %s", std::abs(dz)) +
+  const std::string where = format_text(" with the head dancer's plates %.3f m ", std::abs(dz)) +
                             (dz >= 0.0 ? "higher" : "lower");
   const double lo = grip.min_separation(dz), hi = grip.max_separation(dz);
   if (!(lo <= hi))

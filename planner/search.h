@@ -74,8 +74,7 @@ class Planner {
   Planner& operator=(Planner&&) noexcept;
 
   // Reuses internal buffers between calls: keep one Planner to plan many times on a field.
-  // `avoid`: steps the plan must not take, legal ones another stage cannot use (the animator's
-  // rehearsal, anim/rehearsal.h, asks for those it cannot perform cleanly).
+  // `avoid`: transitions the plan must not take, legal ones the caller does not want.
   Plan plan(const Configuration& start, const Configuration& goal,
             const SearchOptions& options = {}, const std::vector<Step>& avoid = {});
 

@@ -295,6 +295,7 @@ TEST(Legality, L7GripHoldsWithinTheTablesReach) {
   const std::string text = lp::describe(lp::check_configuration(s.piles, s.limits, s.q));
   EXPECT_NE(text.find("L7 (grip)"), std::string::npos) << text;
   EXPECT_NE(text.find("at no separation"), std::string::npos) << text;
+  EXPECT_NE(text.find("plates 1.200 m higher"), std::string::npos) << text;
 }
 
 // L3 for jumps: each foot within max_jump, max_jump_up and max_jump_down of its take-off
