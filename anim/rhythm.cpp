@@ -19,7 +19,6 @@ std::span<const RhythmField> rhythm_fields() {
       {"exaggeration", &Rhythm::exaggeration, 0.0, 2.0, false},
       {"anticipation", &Rhythm::anticipation, 0.0, 0.4, false},
       {"settle", &Rhythm::settle, 0.0, 0.4, false},
-      {"lion_jump_lag", &Rhythm::lion_jump_lag, 0.0, 1.0, false},
       {"lead_in_beats", &Rhythm::lead_in_beats, 0.0, 1e6, false},
       {"hold_beats", &Rhythm::hold_beats, 0.0, 1e6, false},
   };

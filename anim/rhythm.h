@@ -20,8 +20,9 @@ struct Rhythm {
   // settles onto it).
   double anticipation = 0.15;
   double settle = 0.15;
-  // The lion's jump: the tail dancer leaves this share of the head dancer's flight after it (the
-  // planner checks the flight with the same lag, planner::Limits::lion_jump_lag).
+  // The lion's jump: the tail dancer leaves this share of the head dancer's flight after it. Not
+  // a rhythm field of its own: shot files give it once, as lion.limits.lion_jump_lag, the lag
+  // the planner checks the flight with, and the shot reader copies it here.
   double lion_jump_lag = 0.0;
   double lead_in_beats = 2.0;  // standing in the start stance before the first step
   double hold_beats = 2.0;     // standing in the goal stance after the last one

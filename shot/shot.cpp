@@ -491,6 +491,8 @@ Shot parse_shot(const std::string& text, const std::string& file) {
     reader.read_notes(root);
     shot.planner = reader.read(root);
     shot.animation = reader.read_animation(root);
+    // One lag for the planner's flight check and the animator's flight.
+    shot.animation.rhythm.lion_jump_lag = shot.planner.limits.lion_jump_lag;
     detail::read_look(root, shot, problems);
   }
   if (!problems.empty()) problems.raise(file);

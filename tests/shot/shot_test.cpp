@@ -105,6 +105,19 @@ TEST(ParseShot, MinimalFileTakesDefaults) {
   EXPECT_EQ(in.costs.connection, 0.0);  // the grip is a hard condition: no soft term needed
 }
 
+// The lion's jump lag is given once, in the limits, and the animator flies with the lag the
+// planner checked the flight with.
+TEST(ParseShot, TheLionJumpLagIsOneFieldForPlannerAndAnimator) {
+  const Shot shot = parse_shot(edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0],
+    "limits": {"lion_jump_lag": 0.3})"),
+                               "t.json");
+  EXPECT_EQ(shot.planner.limits.lion_jump_lag, 0.3);
+  EXPECT_EQ(shot.animation.rhythm.lion_jump_lag, 0.3);
+  EXPECT_SHOT_ERROR(edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0],
+    "rhythm": {"lion_jump_lag": 0.3})"),
+                    "/lion/rhythm/lion_jump_lag", 11);
+}
+
 TEST(ParseShot, ReadsEveryLimitAndCost) {
   std::string text = edit(R"("goal": [3, 2, 1, 0])", R"("goal": [0, 1, 2, 3],
     "limits": {"max_step": 1.1, "max_step_up": 0.4, "max_step_down": 0.7, "min_spread": 0.3,
