@@ -295,11 +295,13 @@ Draft competition_real(int n, Rng& rng, const Limits& limits) {
   // above every pole near it, at most 3.0 m.
   for (int wanted = tall - int(summits.size()); wanted > 0; --wanted) {
     std::vector<std::pair<int, PileIndex>> candidates;
-    for (auto [row, p] : mates)
+    for (const std::pair<int, PileIndex>& mate : mates) {
+      const int row = mate.first;  // a plain variable: clang 14 cannot capture a binding
       if (row >= 2 && row < m - 2 && apart(row, 2) &&
           std::none_of(tall_rows.begin() + std::ptrdiff_t(summits.size()), tall_rows.end(),
                        [&](int t) { return std::abs(t - row) < 3; }))
-        candidates.push_back({row, p});
+        candidates.push_back(mate);
+    }
     if (candidates.empty()) break;
     const auto [row, t] = candidates[rng.below(int(candidates.size()))];
     double top = 0.0;
