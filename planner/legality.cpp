@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/move.h"
 #include "planner/text.h"
@@ -341,6 +342,13 @@ bool is_legal(const Piles& piles, const Limits& limits, const Configuration& q) 
 double dancers_dz(const Piles& piles, const Configuration& q) {
   return 0.5 * (piles[q[kHeadLeft]].height + piles[q[kHeadRight]].height -
                 piles[q[kTailLeft]].height - piles[q[kTailRight]].height);
+}
+
+double grip_margin(const Piles& piles, const Limits& limits, const Configuration& q) {
+  if (!limits.grip.enabled()) return std::numeric_limits<double>::infinity();
+  const Stance s(piles, q);
+  return std::min(limits.grip.max_separation(s.dz) - s.separation,
+                  s.separation - limits.grip.min_separation(s.dz));
 }
 
 double posture_cost(const Piles& piles, const Limits& limits, const Configuration& q) {

@@ -63,6 +63,10 @@ double posture_cost(const Piles& piles, const Limits& limits, const Configuratio
 // The head dancer's plates above the tail dancer's: the mean of each dancer's two (L7's dz).
 double dancers_dz(const Piles& piles, const Configuration& q);
 
+// How far q's feet midpoints could still move apart (or together) before the tail dancer's
+// hands leave the belt (L7), metres; negative when q breaks L7, +infinity with the grip off.
+double grip_margin(const Piles& piles, const Limits& limits, const Configuration& q);
+
 // How far the tail dancer must reach for the head dancer's waist in q, in metres of the feet
 // midpoints' horizontal separation: r = separation + max(0, -dz) + 0.2 max(0, dz), dz the head
 // dancer's plates above the tail dancer's (a lower head dancer costs as much reach as distance).

@@ -282,10 +282,13 @@ TEST(Legality, L7GripHoldsWithinTheTablesReach) {
       s.piles[1] = {x, -0.25, 1.5 + up, 0.1};
       const bool inside = x <= reach;
       EXPECT_EQ(fails(s, lp::Condition::kGrip), !inside) << "dz " << up << " separation " << x;
+      // The margin is what is left to the table's edge: negative beyond it.
+      EXPECT_NEAR(lp::grip_margin(s.piles, s.limits, s.q), reach - x, 1e-9);
       EXPECT_EQ(s.legal(), inside);
       lp::Limits off = s.limits;
       off.grip = {};
       EXPECT_TRUE(lp::is_legal(s.piles, off, s.q));
+      EXPECT_TRUE(std::isinf(lp::grip_margin(s.piles, off, s.q)));
     }
   }
   // Where no separation holds (a head dancer 1.2 m higher), the message says so.
