@@ -150,19 +150,15 @@ std::array<float, 3> display_colour(const cast::Character& c, const std::string&
   return {0.8f, 0.8f, 0.8f};
 }
 
-// The middle of the first moment both feet of a dancer are off their plates (a jump in the
-// air), sampled every 10 ms; negative when no dancer ever leaves both plates.
+// The middle of the earliest flight (a dancer's both feet off their plates); negative when the
+// performance has no jump.
 double first_flight(const anim::Performance& perf) {
-  double begin = -1.0;
-  for (double t = 0.0; t <= perf.duration(); t += 0.01) {
-    bool airborne = false;
-    for (int dancer = 0; dancer < 2; ++dancer)
-      airborne = airborne ||
-                 (!perf.foot_at(2 * dancer, t).planted && !perf.foot_at(2 * dancer + 1, t).planted);
-    if (airborne && begin < 0.0) begin = t;
-    if (!airborne && begin >= 0.0) return 0.5 * (begin + t - 0.01);
+  double first = -1.0;
+  for (const anim::Flight& f : perf.flights()) {
+    const double middle = 0.5 * (f.t_off + f.t_land);
+    if (first < 0.0 || middle < first) first = middle;
   }
-  return begin;
+  return first;
 }
 
 // Returns the time of the frame shown in the air, negative when none is.
