@@ -67,8 +67,7 @@ bool read_cache(const std::filesystem::path& file, const std::string& key,
 }  // namespace
 
 CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan& plan,
-                                     const std::filesystem::path& dir,
-                                     const anim::PerformanceSearch* searched) {
+                                     const std::filesystem::path& dir) {
   const std::string key = performance_key(shot);
   CachedPerformance out;
   out.file = dir / ("performance-" + key + ".txt");
@@ -83,15 +82,9 @@ CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan
       // Does not fit this plan: animate again and replace it.
     }
   }
-  if (searched) {
-    out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
-                                                          shot.animation.rhythm, *searched);
-    search = *searched;
-  } else {
-    out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
-                                                          shot.animation.rhythm);
-    search = out.performance->search();
-  }
+  out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
+                                                        shot.animation.rhythm);
+  search = out.performance->search();
   std::ostringstream text;
   text << "liondance-performance " << key << " " << search.keys.size() << " "
        << search.plant_yaws.size() << "\n";

@@ -20,12 +20,9 @@ struct CachedPerformance {
 
 // Reads `dir`/performance-<key>.txt when it is there and fits, else animates and writes it
 // (atomically). The key hashes the planner input, the rhythm and this executable's bytes
-// (executable_digest: a different build never trusts another's cache). `searched`,
-// when given, is the outcome of this plan's searches already run elsewhere: the
-// performance is rebuilt from it instead of searching again. Throws std::invalid_argument for
-// a bad rhythm.
+// (executable_digest: a different build never trusts another's cache). Throws
+// std::invalid_argument for a bad rhythm.
 CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan& plan,
-                                     const std::filesystem::path& dir,
-                                     const anim::PerformanceSearch* searched = nullptr);
+                                     const std::filesystem::path& dir);
 
 }  // namespace liondance::pipeline

@@ -6,10 +6,8 @@
 // again.
 
 #include <filesystem>
-#include <optional>
 #include <string>
 
-#include "anim/performance.h"
 #include "planner/search.h"
 #include "shot/shot.h"
 
@@ -32,9 +30,6 @@ struct CachedPlan {
   planner::Plan plan;
   std::filesystem::path file;  // where it is cached
   bool from_cache = false;     // read back (true) or planned now (false)
-  // The searches of the plan's performance when the planning road already ran them
-  // (cached_performance rebuilds it from them instead of searching again); none today.
-  std::optional<anim::PerformanceSearch> search;
 };
 
 // Reads `dir`/plan-<key>.txt when it is there and well formed, else plans and writes it

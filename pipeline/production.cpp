@@ -130,8 +130,7 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
         cached.plan.status == planner::PlanStatus::kNoPath ? 3 : 4);
   d.from_cache = cached.from_cache;
   try {
-    CachedPerformance animated =
-        cached_performance(shot, cached.plan, cache_dir, cached.search ? &*cached.search : nullptr);
+    CachedPerformance animated = cached_performance(shot, cached.plan, cache_dir);
     d.performance = std::move(animated.performance);
     d.performance_from_cache = animated.from_cache;
   } catch (const std::invalid_argument& e) {
