@@ -38,6 +38,20 @@ struct Material {
   std::shared_ptr<const TextureSampler> normal_texture;
   float normal_scale = 1.0f;
   std::shared_ptr<const TextureSampler> emissive_texture;
+  // How Curves that use this material scatter (meshes ignore it): the hair model of Chiang,
+  // Bitterli, Tappan & Burley 2016 (docs/render.md, "Curves and hair"). The fibre's absorption
+  // is sigma_a = melanin * (0.419, 0.697, 1.37) + pheomelanin * (0.187, 0.4, 1.05) + the
+  // absorption that gives `dye` as the colour of a fibre of this azimuthal roughness (Chiang et
+  // al.'s mapping; white adds none). Dyed hair: melanin 0 and a dye colour.
+  struct Hair {
+    float melanin = 1.3f;      // eumelanin concentration: 0 white, ~1.3 brown, ~8 black
+    float pheomelanin = 0.0f;  // pheomelanin concentration (red, blond hair)
+    RGB dye{1.0f};             // colour in (0, 1]; Curves::colours replaces it per strand
+    float longitudinal_roughness = 0.3f;  // beta_m in [0, 1]
+    float azimuthal_roughness = 0.3f;     // beta_n in [0, 1]
+    float cuticle_tilt_degrees = 2.0f;    // alpha: scales tilt the lobes (R up, TT and TRT down)
+    float ior = 1.55f;                    // keratin
+  } hair;
 };
 
 // A triangle mesh. positions[s] holds every vertex at time step s (one step: static; several:
@@ -52,6 +66,39 @@ struct Mesh {
   std::vector<Vec2> uvs;
   std::vector<uint32_t> indices;  // 3 per triangle
   Mat4 transform;                 // object to world (for a Prototype's mesh: to prototype space)
+};
+
+// Strands of hair or fur: each strand is a run of control points (position and radius), cut into
+// cubic or linear segments by `basis`. Every strand's points are stored one after another in
+// control_points[s] (all strands, flat: no per-strand allocation), strand i taking the next
+// points_per_strand[i] of them. control_points has one entry per time step (one step: static;
+// several: deformation motion blur, steps evenly spread over [0, 1], every step with the same
+// number of points), as Mesh::positions. Radii are in world units before `transform` (which
+// scales them by the cube root of its determinant's magnitude). Shaded with the material's
+// Material::hair parameters.
+//
+// Points per strand and segments: kRoundBSpline and kFlatBSpline need n >= 4 points and make
+// n - 3 segments (cardinal cubic B-spline: C2-continuous, but it does not pass through its
+// points; give the root and the tip three times to pin the strand to them); kRoundBezier needs
+// n = 3k + 1 (k cubic segments sharing end points); kRoundLinear and kFlatLinear need n >= 2
+// (n - 1 segments). Round curves are true swept tubes (close-ups); flat ones are ray-facing
+// ribbons, cheaper, for fur seen from afar. Bad shapes throw std::invalid_argument naming the
+// curves and the strand.
+struct CurvePoint {
+  Vec3 position;
+  float radius = 0;  // x, y, z, r: exactly Embree's RTC_FORMAT_FLOAT4 curve vertex
+};
+
+struct Curves {
+  enum class Basis { kRoundBSpline, kRoundBezier, kRoundLinear, kFlatBSpline, kFlatLinear };
+  std::string name;
+  std::string material;  // a Material::name; its `hair` parameters shade the strands
+  Basis basis = Basis::kRoundBSpline;
+  std::vector<std::vector<CurvePoint>> control_points;  // [time step][point], all strands
+  std::vector<uint32_t> points_per_strand;              // one entry per strand
+  // Empty, or one colour per strand in (0, 1]: replaces Material::hair.dye for that strand.
+  std::vector<RGB> colours;
+  Mat4 transform;  // object to world
 };
 
 // Static geometry that is placed many times (the ground, the piles). A Renderer builds each
@@ -120,7 +167,8 @@ struct Camera {
 };
 
 struct Scene {
-  std::vector<Mesh> meshes;  // per-frame (possibly deforming) geometry, in world space
+  std::vector<Mesh> meshes;    // per-frame (possibly deforming) geometry, in world space
+  std::vector<Curves> curves;  // per-frame hair and fur
   std::vector<std::shared_ptr<const Prototype>> prototypes;
   std::vector<Instance> instances;
   std::vector<Material> materials;
@@ -149,6 +197,9 @@ struct RenderSettings {
   int max_bounces = 8;
   int max_diffuse_bounces = 8;
   int max_glossy_bounces = 8;
+  // Scattering off curves (every hair lobe, reflection and transmission alike). Light in fur
+  // needs many of them; max_bounces still caps the path.
+  int max_hair_bounces = 8;
   int russian_roulette_depth = 3;  // first bounce at which paths may be terminated
   uint32_t seed = 0;
   int frame = 0;
