@@ -10,6 +10,7 @@ add_library(liondance_cast
   costume_stretch.cpp
   gltf_builder.cpp
   gltf_io.cpp
+  lion_head.cpp
   lion_rig.cpp
   mesh_builder.cpp
   shot_export.cpp

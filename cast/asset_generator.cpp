@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cast/lion_head.h"
 #include "cast/mesh_builder.h"
 
 namespace liondance::cast {
@@ -230,13 +231,17 @@ CharacterAsset generate_lion_costume(const LionRig& bind) {
   asset.name = "lion_costume";
 
   // Skin joints, one hierarchy rooted at the head dancer's pelvis (only the bind transforms
-  // matter: at run time each joint follows its rig target).
+  // matter: at run time each joint follows its rig target); the head's moving parts hang from
+  // lion_head.
   const RigTarget targets[] = {
       {RigTarget::kHeadDancer, kPelvis},     {RigTarget::kAnchor, kAnchorHeadShoulders},
       {RigTarget::kAnchor, kAnchorLionHead}, {RigTarget::kTailDancer, kPelvis},
       {RigTarget::kAnchor, kAnchorTailBack}, {RigTarget::kAnchor, kAnchorLionTail},
+      {RigTarget::kAnchor, kAnchorJaw},      {RigTarget::kAnchor, kAnchorEyelidL},
+      {RigTarget::kAnchor, kAnchorEyelidR},  {RigTarget::kAnchor, kAnchorEarL},
+      {RigTarget::kAnchor, kAnchorEarR},     {RigTarget::kAnchor, kAnchorBrow},
   };
-  const int parents[] = {-1, 0, 1, 0, 3, 3};
+  const int parents[] = {-1, 0, 1, 0, 3, 3, 2, 2, 2, 2, 2, 2};
   enum { kJHeadPelvis, kJHeadShoulders, kJLionHead, kJTailPelvis, kJTailBack, kJLionTail };
   std::vector<Transform> world;
   for (const RigTarget& t : targets)
@@ -245,52 +250,11 @@ CharacterAsset generate_lion_costume(const LionRig& bind) {
     add_joint(asset, rig_target_name(targets[i]), parents[i], world, world[i]);
 
   const int fur = add_material(asset, "lion_fur", {0.80f, 0.10f, 0.06f, 1.0f}, 0.85f);
-  const int eye = add_material(asset, "lion_eye", {0.92f, 0.92f, 0.88f, 1.0f}, 0.3f);
-  const int pupil = add_material(asset, "lion_pupil", {0.02f, 0.02f, 0.02f, 1.0f}, 0.2f);
-  const int mouth = add_material(asset, "lion_mouth", {0.35f, 0.02f, 0.04f, 1.0f}, 0.6f);
-  const int horn = add_material(asset, "lion_horn", {0.85f, 0.65f, 0.15f, 1.0f}, 0.35f, 0.6f);
   const int cloth = add_material(asset, "lion_cloth", {0.85f, 0.55f, 0.08f, 1.0f}, 0.9f);
 
-  // The head, in the prop's frame (origin at its centre, x forward, z up), then moved to its
-  // bind place.
+  // The head (lion_head.h), modelled at its bind place.
   const Transform& head = bind.anchors[kAnchorLionHead];
-  auto at = [&](Vec3 local) { return Transform{head.apply(local), head.rotation}; };
-  auto rigid = [&](PartBuilder& b, const char* name, int material) {
-    SkinPrimitive p = b.finish(name, material);
-    detail::skin_rigid(p, kJLionHead);
-    asset.primitives.push_back(p);
-  };
-  {
-    PartBuilder b;
-    b.add_superellipsoid(at({0, 0, 0}), {0.32, 0.26, 0.23}, 2.6, 16, 32);
-    // Brows over the eyes.
-    for (double y : {0.11, -0.11})
-      b.add_ellipsoid(at({0.23, y, 0.18}), {0.06, 0.09, 0.035}, 6, 12);
-    rigid(b, "lion_head", fur);
-  }
-  {
-    PartBuilder b;
-    for (double y : {0.11, -0.11})
-      b.add_ellipsoid(at({0.27, y, 0.10}), {0.055, 0.06, 0.055}, 8, 16);
-    rigid(b, "lion_eyes", eye);
-  }
-  {
-    PartBuilder b;
-    for (double y : {0.11, -0.11})
-      b.add_ellipsoid(at({0.315, y, 0.105}), {0.018, 0.028, 0.028}, 6, 12);
-    rigid(b, "lion_pupils", pupil);
-  }
-  {
-    PartBuilder b;
-    b.add_ellipsoid(at({0.26, 0, -0.12}), {0.09, 0.19, 0.05}, 8, 24);
-    rigid(b, "lion_mouth", mouth);
-  }
-  {
-    PartBuilder b;
-    b.add_cone(head.apply({0.14, 0, 0.20}), rotate(head.rotation, normalize(Vec3{0.5, 0, 1})), 0.16,
-               0.04, 16);
-    rigid(b, "lion_horn", horn);
-  }
+  add_lion_head(asset, head, {kJLionHead, 6, 7, 8, 9, 10, 11}, fur);
 
   // The body cloth: a sheet draped along a spine curve from the head's back rim, over the
   // head dancer's back and the tail dancer, to the tail end. u runs along, v across.

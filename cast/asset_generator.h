@@ -1,6 +1,6 @@
 #pragma once
 // Procedural character assets: the dancer (body, skin, trousers, shoes) and the lion costume
-// (a rigid head with eyes, mouth and horn; a body cloth and tail skinned to both dancers).
+// (a head that acts, lion_head.h; a body cloth and tail skinned to both dancers).
 // Deterministic: the same skeletons give bitwise the same assets (and .glb bytes).
 
 #include "anim/skeleton.h"
@@ -15,9 +15,10 @@ namespace liondance::cast {
 CharacterAsset generate_dancer(const anim::Skeleton& skeleton);
 
 // Joints named as rig targets (lion_rig.h: "lion_head", "head.chest", "tail.pelvis",
-// "lion_tail", ...), bound in `bind` (costume_bind_rig). Primitives: "lion_head", "lion_eyes",
-// "lion_pupils", "lion_mouth", "lion_horn" (rigid on lion_head), "lion_cloth" (the body cloth
-// from the head's back rim over both dancers to the tail) and "lion_tail".
+// "lion_tail", and the head's parts "lion_jaw", "lion_eyelid_l", ... under lion_head), bound in
+// `bind` (costume_bind_rig). Primitives: the head's (add_lion_head, on lion_head and its parts),
+// "lion_cloth" (the body cloth from the head's back rim over both dancers to the tail) and
+// "lion_tail".
 CharacterAsset generate_lion_costume(const LionRig& bind);
 
 // The committed defaults (scenes/assets/dancer.glb and lion_costume.glb): both dancers of

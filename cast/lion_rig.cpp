@@ -1,5 +1,7 @@
 #include "cast/lion_rig.h"
 
+#include "cast/lion_head.h"
+
 namespace liondance::cast {
 
 using anim::Anchors;
@@ -23,8 +25,9 @@ using anim::Vec3;
 
 namespace {
 
-constexpr const char* kAnchorNames[kAnchorCount] = {"lion_head", "lion_tail", "head.shoulders",
-                                                    "tail.back"};
+constexpr const char* kAnchorNames[kAnchorCount] = {
+    "lion_head",     "lion_tail",     "head.shoulders", "tail.back",  "lion_jaw",
+    "lion_eyelid_l", "lion_eyelid_r", "lion_ear_l",     "lion_ear_r", "lion_brow"};
 
 // The heading of a frame alone: a turn about z taking x to the frame's x projected on the
 // ground (cloth carriers turn with the dancer's heading but do not tip with his trunk, which
@@ -40,6 +43,10 @@ Quat heading(const Quat& q) {
 
 const char* anchor_name(int anchor) {
   return anchor >= 0 && anchor < kAnchorCount ? kAnchorNames[anchor] : "unknown";
+}
+
+int anchor_parent(int anchor) {
+  return anchor >= kFirstHeadPart && anchor < kAnchorCount ? kAnchorLionHead : -1;
 }
 
 std::optional<RigTarget> parse_rig_target(std::string_view name, RigTarget::Part own) {
@@ -82,7 +89,7 @@ const Transform& rig_transform(const LionRig& rig, const RigTarget& target) {
   return rig.anchors[target.index];
 }
 
-LionRig lion_rig(const DancerPoses& poses) {
+LionRig lion_rig(const DancerPoses& poses, const HeadActing& acting) {
   LionRig rig;
   rig.head = poses.world[kHeadDancer];
   rig.tail = poses.world[kTailDancer];
@@ -92,7 +99,13 @@ LionRig lion_rig(const DancerPoses& poses) {
   rig.anchors[kAnchorHeadShoulders] = {0.5 * (a.head_left_shoulder + a.head_right_shoulder),
                                        heading(rig.head[kChest].rotation)};
   rig.anchors[kAnchorTailBack] = {a.tail_back, heading(rig.tail[kChest].rotation)};
+  for (int part = kFirstHeadPart; part < kAnchorCount; ++part)
+    rig.anchors[part] = a.lion_head * head_part_local(part, acting);
   return rig;
+}
+
+LionRig lion_rig_at(const Performance& performance, double t) {
+  return lion_rig(performance.pose_at(t), default_head_acting(performance, t));
 }
 
 LionRig costume_bind_rig(const Skeleton& head, const Skeleton& tail, double separation) {

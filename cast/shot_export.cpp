@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cast/gltf_builder.h"
+#include "cast/lion_head.h"
 #include "cast/lion_rig.h"
 #include "core/atomic_file.h"
 
@@ -16,6 +17,7 @@ namespace liondance::cast {
 using anim::cross;
 using anim::DancerPoses;
 using anim::from_frame;
+using anim::inverse;
 using anim::joint_name;
 using anim::joint_parent;
 using anim::kDegree;
@@ -117,6 +119,13 @@ std::vector<float> sampler_output(const std::vector<std::array<float, N>>& keys,
   return out;
 }
 
+// An anchor's transform relative to its node's parent: the world for the costume's carriers,
+// the head for its moving parts (so the bones hang from lion_head in the file).
+anim::Transform anchor_local(const LionRig& rig, int anchor) {
+  const int parent = anchor_parent(anchor);
+  return parent < 0 ? rig.anchors[anchor] : inverse(rig.anchors[parent]) * rig.anchors[anchor];
+}
+
 }  // namespace
 
 std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
@@ -152,14 +161,16 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
       joint_node[d][j] = add_node(node, parent);
     }
   }
-  const LionRig rig0 = lion_rig(pose0);
+  const LionRig rig0 = lion_rig_at(performance, 0.0);
   std::array<int, kAnchorCount> anchor_node{};
   for (int a = 0; a < kAnchorCount; ++a) {
     tinygltf::Node node;
     node.name = anchor_name(a);
-    node.translation = dvec(g(rig0.anchors[a].translation));
-    node.rotation = dvec(g(rig0.anchors[a].rotation));
-    anchor_node[a] = add_node(node, 0);
+    const anim::Transform local = anchor_local(rig0, a);
+    node.translation = dvec(g(local.translation));
+    node.rotation = dvec(g(local.rotation));
+    const int parent = anchor_parent(a);  // parents come first in the Anchor order
+    anchor_node[a] = add_node(node, parent < 0 ? 0 : anchor_node[parent]);
   }
   auto node_of = [&](const RigTarget& t) {
     switch (t.part) {
@@ -393,10 +404,11 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
         rot[d][j].push_back(g(p.pose[d].rotation[j]));
       root_t[d].push_back(g(p.pose[d].root));
     }
-    const LionRig rig = lion_rig(p);
+    const LionRig rig = lion_rig(p, default_head_acting(performance, t));
     for (int a = 0; a < kAnchorCount; ++a) {
-      anchor_t[a].push_back(g(rig.anchors[a].translation));
-      anchor_r[a].push_back(g(rig.anchors[a].rotation));
+      const anim::Transform local = anchor_local(rig, a);
+      anchor_t[a].push_back(g(local.translation));
+      anchor_r[a].push_back(g(local.rotation));
     }
   }
   tinygltf::Animation anim;

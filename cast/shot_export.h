@@ -5,7 +5,9 @@
 //
 // Conventions: glTF is y up; liondance's (x, y, z) z up is written as (x, z, -y), a -90 degree
 // turn about x (Blender's importer turns it back). Node names: "head_dancer.<joint>",
-// "tail_dancer.<joint>", the anchors "lion_head", "lion_tail", "head.shoulders", "tail.back",
+// "tail_dancer.<joint>", the anchors "lion_head", "lion_tail", "head.shoulders", "tail.back"
+// (world TRS) and the head's parts "lion_jaw", "lion_eyelid_l/r", "lion_ear_l/r", "lion_brow"
+// (children of lion_head, acting as default_head_acting says),
 // "pile.<i>", meshes "head_dancer",
 // "tail_dancer", "costume". Joint rotations (and the pelvis' and anchors' translations) are
 // sampled at fps from t = 0 to the shot's end.

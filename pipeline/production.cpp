@@ -225,7 +225,7 @@ render::Scene Production::scene(int frame) const {
   const bool blur = s.render.motion_steps > 1 && half > 0;
   const anim::Performance& perf = *d.performance;
   const cast::FrameMeshes meshes = cast::skin_frame(
-      d.cast->members(), [&](double ti) { return cast::lion_rig(perf.pose_at(ti)); },
+      d.cast->members(), [&](double ti) { return cast::lion_rig_at(perf, ti); },
       blur ? t - half : t, blur ? t + half : t, blur ? s.render.motion_steps : 1);
   for (std::size_t m = 0; m < meshes.steps.front().size(); ++m) {
     render::Mesh mesh;

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -105,30 +107,53 @@ TEST(AssetGenerator, ShoesFollowOnlyTheAnkles) {
   }
 }
 
-TEST(AssetGenerator, LionHeadIsRigidAndTheClothSpansBothDancers) {
+TEST(AssetGenerator, LionHeadPartsAreRigidOnTheirBonesAndTheClothSpansBothDancers) {
   const CharacterAsset a = default_costume_asset();
   const int head = a.joint_index("lion_head");
   ASSERT_GE(head, 0);
+  // The head's moving parts are bones under lion_head.
+  for (const char* j :
+       {"lion_jaw", "lion_eyelid_l", "lion_eyelid_r", "lion_ear_l", "lion_ear_r", "lion_brow"}) {
+    const int k = a.joint_index(j);
+    ASSERT_GE(k, 0) << j;
+    EXPECT_EQ(a.joints[k].parent, head) << j;
+  }
   std::set<std::string> cloth_joints;
+  std::map<std::string, std::set<std::string>> head_part_joints;
   for (const SkinPrimitive& p : a.primitives) {
     for (std::size_t v = 0; v < p.vertex_count(); ++v)
       for (int s = 0; s < 4; ++s)
         if (p.weights[4 * v + s] > 0) {
           if (p.name.rfind("lion_", 0) == 0 && p.name != "lion_cloth" && p.name != "lion_tail") {
-            EXPECT_EQ(p.joints[4 * v + s], head) << p.name;
             EXPECT_EQ(p.weights[4 * v + s], 1.0f) << p.name;
+            head_part_joints[p.name].insert(a.joints[p.joints[4 * v + s]].name);
           }
           if (p.name == "lion_cloth") cloth_joints.insert(a.joints[p.joints[4 * v + s]].name);
         }
   }
   for (const char* j : {"lion_head", "head.shoulders", "tail.back", "lion_tail"})
     EXPECT_TRUE(cloth_joints.count(j)) << j;
+  using Joints = std::set<std::string>;
+  EXPECT_EQ(head_part_joints["lion_head"], Joints{"lion_head"});
+  EXPECT_EQ(head_part_joints["lion_jaw"], Joints{"lion_jaw"});
+  EXPECT_EQ(head_part_joints["lion_teeth"], (Joints{"lion_head", "lion_jaw"}));
+  EXPECT_EQ(head_part_joints["lion_eyelids"], (Joints{"lion_eyelid_l", "lion_eyelid_r"}));
+  EXPECT_EQ(head_part_joints["lion_ears"], (Joints{"lion_ear_l", "lion_ear_r"}));
+  EXPECT_EQ(head_part_joints["lion_brows"], Joints{"lion_brow"});
+  for (const char* n : {"lion_eyes", "lion_pupils", "lion_mouth", "lion_horn", "lion_mirror"})
+    EXPECT_EQ(head_part_joints[n], Joints{"lion_head"}) << n;
   std::set<std::string> names;
   for (const SkinPrimitive& p : a.primitives)
     names.insert(p.name);
-  for (const char* n : {"lion_head", "lion_eyes", "lion_pupils", "lion_mouth", "lion_horn",
-                        "lion_cloth", "lion_tail"})
+  for (const char* n : {"lion_cloth", "lion_tail", "lion_tongue", "lion_nose", "lion_mirror_rim",
+                        "lion_ear_linings"})
     EXPECT_TRUE(names.count(n)) << n;
+  // The mirror is its own glossy metal.
+  const auto mirror = std::find_if(a.materials.begin(), a.materials.end(),
+                                   [](const Material& m) { return m.name == "lion_mirror"; });
+  ASSERT_NE(mirror, a.materials.end());
+  EXPECT_EQ(mirror->metallic, 1.0f);
+  EXPECT_LT(mirror->roughness, 0.1f);
 }
 
 TEST(AssetGenerator, GenerationIsDeterministic) {

@@ -141,7 +141,7 @@ TEST(ShotExport, FileSkinsAsLiondanceDoesAtEveryKeyframe) {
     std::size_t compared = 0;
     for (int key = 0; key < frames; ++key) {
       const std::vector<Mat4> world = world_at_key(m, key);
-      const LionRig rig = lion_rig(perf.pose_at(std::min(key / options.fps, perf.duration())));
+      const LionRig rig = lion_rig_at(perf, std::min(key / options.fps, perf.duration()));
       for (const CastMember& member : cast.members()) {
         const auto node = std::find_if(m.nodes.begin(), m.nodes.end(), [&](const auto& n) {
           return n.name == member.prefix + ".mesh";
