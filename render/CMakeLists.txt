@@ -14,11 +14,13 @@ add_library(liondance_render
   bsdf.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bsdf_tables.inc
   camera.cpp
+  curves.cpp
   distribution.cpp
   embree_scene.cpp
   environment.cpp
   film.cpp
   filter.cpp
+  hair_bsdf.cpp
   integrator.cpp
   lights.cpp
   math.cpp

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -102,6 +103,75 @@ RTCGeometry make_geometry(RTCDevice device, const MeshData& mesh, RTCBuildQualit
   return geom;
 }
 
+static_assert(sizeof(CurvePoint) == 4 * sizeof(float), "CurvePoint is Embree's FLOAT4 vertex");
+
+// The intersect context a ray carries, extended with the fibre segment it must not hit again.
+struct SkipContext {
+  RTCIntersectContext context;
+  unsigned geometry = RTC_INVALID_GEOMETRY_ID;
+  unsigned segment = 0;
+  float distance = 0;
+};
+
+// Intersect and occlusion filter of every curve geometry: drops hits on the fibre segment the
+// ray leaves, and on its neighbours nearer than the skip distance.
+void skip_own_fibre(const RTCFilterFunctionNArguments* args) {
+  const auto* skip = reinterpret_cast<const SkipContext*>(args->context);
+  if (skip->geometry == RTC_INVALID_GEOMETRY_ID) return;
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    if (RTCHitN_geomID(args->hit, args->N, i) != skip->geometry) continue;
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    const bool neighbour = prim + 1 == skip->segment || prim == skip->segment + 1;
+    if (prim == skip->segment ||
+        (neighbour && RTCRayN_tfar(args->ray, args->N, i) < skip->distance))
+      args->valid[i] = 0;
+  }
+}
+
+RTCGeometryType curve_type(Curves::Basis basis) {
+  switch (basis) {
+    case Curves::Basis::kRoundBSpline:
+      return RTC_GEOMETRY_TYPE_ROUND_BSPLINE_CURVE;
+    case Curves::Basis::kRoundBezier:
+      return RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE;
+    case Curves::Basis::kRoundLinear:
+      return RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE;
+    case Curves::Basis::kFlatBSpline:
+      return RTC_GEOMETRY_TYPE_FLAT_BSPLINE_CURVE;
+    case Curves::Basis::kFlatLinear:
+      return RTC_GEOMETRY_TYPE_FLAT_LINEAR_CURVE;
+  }
+  return RTC_GEOMETRY_TYPE_ROUND_BSPLINE_CURVE;
+}
+
+void copy_curve_points(RTCGeometry geom, unsigned step, const std::vector<CurvePoint>& points) {
+  void* dst = rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX, step);
+  std::memcpy(dst, points.data(), points.size() * sizeof(CurvePoint));
+}
+
+// A new Embree curve geometry: one FLOAT4 vertex buffer per time step, a UINT index buffer of
+// each segment's first control point.
+RTCGeometry make_curve_geometry(RTCDevice device, const CurvesData& curves,
+                                RTCBuildQuality quality) {
+  RTCGeometry geom = rtcNewGeometry(device, curve_type(curves.basis));
+  const unsigned steps = unsigned(curves.points.size());
+  rtcSetGeometryTimeStepCount(geom, steps);
+  for (unsigned s = 0; s < steps; ++s) {
+    rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, s, RTC_FORMAT_FLOAT4, sizeof(CurvePoint),
+                            curves.points[s].size());
+    copy_curve_points(geom, s, curves.points[s]);
+  }
+  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
+      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(uint32_t), curves.segments.size()));
+  std::copy(curves.segments.begin(), curves.segments.end(), idx);
+  rtcSetGeometryIntersectFilterFunction(geom, skip_own_fibre);
+  rtcSetGeometryOccludedFilterFunction(geom, skip_own_fibre);
+  rtcSetGeometryBuildQuality(geom, quality);
+  rtcCommitGeometry(geom);
+  return geom;
+}
+
 struct CachedPrototype {
   std::weak_ptr<const Prototype> source;
   uint64_t build_id = 0;  // unique per build: cache entries (and addresses) can be reused
@@ -127,14 +197,27 @@ struct EmbreeAccel::Impl {
     int index;
   };
   std::vector<Placed> instances;
-  // Top-level geometry id -> per-frame mesh index (>= 0) or -(instance index) - 1.
+  // Top-level geometry id -> per-frame mesh index (>= 0) or -(instance index) - 1, or for
+  // curves kCurvesId - curves index.
+  static constexpr int kCurvesId = -(1 << 30);
   std::vector<int> top_ids;
+  std::vector<CurvesData> frame_curves;
+  std::vector<unsigned> curves_geometry;  // curves index -> top-level id (invalid: no segments)
 
   int refits = 0;
 
-  bool can_refit(const Scene& scene, const std::vector<const CachedPrototype*>& built) const {
+  bool can_refit(const Scene& scene, const std::vector<const CachedPrototype*>& built,
+                 const std::vector<CurvesData>& curves) const {
     if (scene.meshes.size() != frame_meshes.size() || scene.instances.size() != instances.size())
       return false;
+    if (curves.size() != frame_curves.size()) return false;
+    for (size_t i = 0; i < curves.size(); ++i) {
+      const CurvesData& c = curves[i];
+      const CurvesData& old = frame_curves[i];
+      if (c.basis != old.basis || c.points.size() != old.points.size() ||
+          c.points[0].size() != old.points[0].size() || c.segments != old.segments)
+        return false;
+    }
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
       const Mesh& m = scene.meshes[i];
       const MeshData& old = frame_meshes[i];
@@ -225,7 +308,12 @@ void EmbreeAccel::build(const Scene& scene) {
 
   // Same topology as the last frame (meshes with the same triangles and step counts, instances
   // of the same prototypes): update the vertices and transforms and refit.
-  if (d.top && d.can_refit(scene, built)) {
+  std::vector<CurvesData> curves;
+  curves.reserve(scene.curves.size());
+  for (const Curves& c : scene.curves)
+    curves.push_back(prepare_curves(c));
+
+  if (d.top && d.can_refit(scene, built, curves)) {
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
       MeshData data = prepare_mesh(scene.meshes[i]);
       RTCGeometry geom = rtcGetGeometry(d.top, unsigned(i));
@@ -250,6 +338,18 @@ void EmbreeAccel::build(const Scene& scene) {
       rtcCommitGeometry(geom);
       d.instances[k].transform = scene.instances[k].transform;
     }
+    for (size_t i = 0; i < curves.size(); ++i) {
+      if (d.curves_geometry[i] != RTC_INVALID_GEOMETRY_ID) {
+        RTCGeometry geom = rtcGetGeometry(d.top, d.curves_geometry[i]);
+        for (unsigned step = 0; step < curves[i].points.size(); ++step) {
+          copy_curve_points(geom, step, curves[i].points[step]);
+          rtcUpdateGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, step);
+        }
+        rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_REFIT);
+        rtcCommitGeometry(geom);
+      }
+      d.frame_curves[i] = std::move(curves[i]);
+    }
     rtcCommitScene(d.top);
     d.check("refitting the frame's BVH");
     ++d.refits;
@@ -262,6 +362,7 @@ void EmbreeAccel::build(const Scene& scene) {
   rtcSetSceneFlags(d.top, RTC_SCENE_FLAG_DYNAMIC);
   rtcSetSceneBuildQuality(d.top, RTC_BUILD_QUALITY_LOW);
   d.frame_meshes.clear();
+  d.frame_curves.clear();
   d.instances.clear();
   d.top_ids.clear();
   for (const Mesh& m : scene.meshes) {
@@ -287,16 +388,44 @@ void EmbreeAccel::build(const Scene& scene) {
     rtcReleaseGeometry(geom);
     d.top_ids.push_back(-index - 1);
   }
+  d.frame_curves = std::move(curves);
+  d.curves_geometry.clear();
+  for (size_t i = 0; i < d.frame_curves.size(); ++i) {
+    if (d.frame_curves[i].segments.empty()) {
+      d.curves_geometry.push_back(RTC_INVALID_GEOMETRY_ID);
+      continue;
+    }
+    RTCGeometry geom = make_curve_geometry(d.device, d.frame_curves[i], RTC_BUILD_QUALITY_LOW);
+    const unsigned id = unsigned(d.top_ids.size());
+    rtcAttachGeometryByID(d.top, geom, id);
+    rtcReleaseGeometry(geom);
+    d.curves_geometry.push_back(id);
+    d.top_ids.push_back(Impl::kCurvesId - int(i));
+  }
   rtcCommitScene(d.top);
   d.check("building the frame's BVH");
 }
 
+namespace {
+
+void init_context(const RayQuery& ray, const std::vector<unsigned>& curves_geometry,
+                  SkipContext* skip) {
+  rtcInitIntersectContext(&skip->context);
+  skip->context.flags =
+      ray.coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  if (ray.skip_curves >= 0 && size_t(ray.skip_curves) < curves_geometry.size()) {
+    skip->geometry = curves_geometry[size_t(ray.skip_curves)];
+    skip->segment = ray.skip_segment;
+    skip->distance = ray.skip_distance;
+  }
+}
+
+}  // namespace
+
 bool EmbreeAccel::intersect(const RayQuery& ray, RayHit* hit) const {
   if (!traceable(ray)) return false;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags =
-      ray.coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  SkipContext context;
+  init_context(ray, impl_->curves_geometry, &context);
   RTCRayHit rh;
   rh.ray.org_x = ray.origin.x;
   rh.ray.org_y = ray.origin.y;
@@ -312,27 +441,32 @@ bool EmbreeAccel::intersect(const RayQuery& ray, RayHit* hit) const {
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->top, &context, &rh);
+  rtcIntersect1(impl_->top, &context.context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   hit->t = rh.ray.tfar;
   hit->u = rh.hit.u;
   hit->v = rh.hit.v;
   hit->primitive = rh.hit.primID;
+  hit->curves = -1;
   if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
     hit->instance = -impl_->top_ids[rh.hit.instID[0]] - 1;
     hit->mesh = int(rh.hit.geomID);
+  } else if (const int id = impl_->top_ids[rh.hit.geomID]; id <= Impl::kCurvesId) {
+    hit->instance = -1;
+    hit->mesh = -1;
+    hit->curves = Impl::kCurvesId - id;
+    hit->ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
   } else {
     hit->instance = -1;
-    hit->mesh = impl_->top_ids[rh.hit.geomID];
+    hit->mesh = id;
   }
   return true;
 }
 
 bool EmbreeAccel::occluded(const RayQuery& ray) const {
   if (!traceable(ray)) return true;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  SkipContext context;
+  init_context(ray, impl_->curves_geometry, &context);
   RTCRay r;
   r.org_x = ray.origin.x;
   r.org_y = ray.origin.y;
@@ -346,7 +480,7 @@ bool EmbreeAccel::occluded(const RayQuery& ray) const {
   r.mask = 0xFFFFFFFFu;
   r.id = 0;
   r.flags = 0;
-  rtcOccluded1(impl_->top, &context, &r);
+  rtcOccluded1(impl_->top, &context.context, &r);
   return r.tfar < 0;  // Embree sets tfar to -inf on a hit
 }
 
@@ -355,6 +489,33 @@ const MeshData& EmbreeAccel::mesh(int instance, int mesh) const {
   return impl_->instances[size_t(instance)].prototype->meshes[size_t(mesh)];
 }
 
+const CurvesData& EmbreeAccel::curves(int index) const {
+  return impl_->frame_curves[size_t(index)];
+}
+size_t EmbreeAccel::curves_count() const {
+  return impl_->frame_curves.size();
+}
+uint64_t EmbreeAccel::triangle_count() const {
+  uint64_t n = 0;
+  for (const MeshData& m : impl_->frame_meshes)
+    n += m.triangle_count();
+  for (const auto& placed : impl_->instances)
+    for (const MeshData& m : placed.prototype->meshes)
+      n += m.triangle_count();
+  return n;
+}
+uint64_t EmbreeAccel::strand_count() const {
+  uint64_t n = 0;
+  for (const CurvesData& c : impl_->frame_curves)
+    n += c.strand_count;
+  return n;
+}
+uint64_t EmbreeAccel::curve_segment_count() const {
+  uint64_t n = 0;
+  for (const CurvesData& c : impl_->frame_curves)
+    n += c.segments.size();
+  return n;
+}
 size_t EmbreeAccel::frame_mesh_count() const {
   return impl_->frame_meshes.size();
 }

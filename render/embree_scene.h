@@ -12,6 +12,11 @@
 //   the last one (same triangles, step counts and instanced prototypes: a deforming character),
 //   updates the vertex buffers and instance transforms and refits (RTC_BUILD_QUALITY_REFIT).
 //   Rays carry a time in [0, 1].
+// - Per-frame Curves (render/curves.h) are Embree round or flat curve geometries in the same
+//   top-level scene, one FLOAT4 (x, y, z, r) vertex buffer per time step; they refit like meshes
+//   when their segments and step counts are unchanged. A filter function lets a ray that leaves
+//   a fibre skip that fibre's segment (RayQuery::skip_*): a fibre can be far thinner than any
+//   origin offset.
 
 #include <cmath>
 #include <cstdint>
@@ -19,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "render/curves.h"
 #include "render/math.h"
 #include "render/scene.h"
 
@@ -47,6 +53,12 @@ struct RayQuery {
   float tfar = INFINITY;
   float time = 0;
   bool coherent = false;  // camera rays
+  // A ray leaving a fibre: hits on segment skip_segment of curves skip_curves are ignored, and
+  // on its neighbours in the index buffer (the next segments of the strand) nearer than
+  // skip_distance.
+  int skip_curves = -1;
+  uint32_t skip_segment = 0;
+  float skip_distance = 0;
 };
 
 // Whether Embree can trace `ray`: origin and direction components within +-FLT_LARGE
@@ -62,10 +74,14 @@ inline bool traceable(const RayQuery& ray) {
 
 struct RayHit {
   float t = 0;
-  float u = 0, v = 0;  // barycentrics of vertices 1 and 2
-  uint32_t primitive = 0;
+  // Triangles: barycentrics of vertices 1 and 2. Curves: u along the segment, v across it in
+  // [-1, 1] for flat curves (0 for round ones).
+  float u = 0, v = 0;
+  uint32_t primitive = 0;  // triangle, or curve segment
   int mesh = -1;      // per-frame mesh index, or the mesh index inside the instance's prototype
   int instance = -1;  // -1 for per-frame meshes
+  int curves = -1;    // >= 0: the hit is on a curve segment of these Curves (mesh is -1)
+  Vec3 ng;            // curves: Embree's Ng, not normalised (round: the surface normal)
 };
 
 // The Embree kernels every render uses unless told otherwise: "isa=avx2" on CPUs with AVX2 and
@@ -92,11 +108,19 @@ class EmbreeAccel {
 
   // The geometry of the last build().
   const MeshData& mesh(int instance, int mesh) const;
+  const CurvesData& curves(int index) const;
+  size_t curves_count() const;
   size_t frame_mesh_count() const;
   size_t instance_count() const;
   size_t prototype_mesh_count(int instance) const;
   const Mat4& instance_transform(int instance) const;
   int instance_prototype(int instance) const;
+
+  // What the last build() holds: triangles (each instance's copies counted), strands and curve
+  // segments.
+  uint64_t triangle_count() const;
+  uint64_t strand_count() const;
+  uint64_t curve_segment_count() const;
 
   int prototype_builds() const;
   int refits() const;  // builds that refitted the last frame's top level instead of rebuilding

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/hair_bsdf.h"
 #include "render/limits.h"
 
 namespace liondance::render {
@@ -22,6 +23,18 @@ void check_material(const Material& m) {
     if (!std::isfinite(v)) fail("a factor is not finite");
   for (const RGB& c : {m.base_colour, m.emission, m.sheen_colour})
     if (!c.is_finite()) fail("a colour is not finite");
+  const Material::Hair& h = m.hair;
+  for (float v : {h.melanin, h.pheomelanin, h.longitudinal_roughness, h.azimuthal_roughness,
+                  h.cuticle_tilt_degrees, h.ior})
+    if (!std::isfinite(v)) fail("a hair parameter is not finite");
+  if (h.melanin < 0 || h.pheomelanin < 0) fail("hair melanin concentrations must be >= 0");
+  if (h.longitudinal_roughness < 0 || h.longitudinal_roughness > 1 || h.azimuthal_roughness < 0 ||
+      h.azimuthal_roughness > 1)
+    fail("hair roughnesses must be in [0, 1]");
+  if (h.ior < 1) fail("hair ior must be >= 1");
+  if (!h.dye.is_finite() || h.dye.r <= 0 || h.dye.g <= 0 || h.dye.b <= 0 ||
+      h.dye.max_component() > 1)
+    fail("hair dye must be in (0, 1]");
   const double emitted = double(m.emission.max_abs_component()) * std::abs(m.emissive_strength);
   if (!(emitted <= kMaxRadiance)) {
     char text[160];
@@ -50,16 +63,22 @@ FrameContext::FrameContext(const Scene& scene, const RenderSettings& s, const Em
   grey.name = "(default)";
   materials.push_back(grey);
   const int fallback = int(materials.size() - 1);
-  const auto resolve = [&](const Mesh& mesh) {
-    if (mesh.material.empty()) return fallback;
-    const auto it = by_name.find(mesh.material);
+  const auto resolve_name = [&](const std::string& what, const std::string& name,
+                                const std::string& material) {
+    if (material.empty()) return fallback;
+    const auto it = by_name.find(material);
     if (it == by_name.end())
-      throw std::invalid_argument("mesh '" + mesh.name + "' uses material '" + mesh.material +
+      throw std::invalid_argument(what + " '" + name + "' uses material '" + material +
                                   "', which the scene does not define");
     return it->second;
   };
+  const auto resolve = [&](const Mesh& mesh) {
+    return resolve_name("mesh", mesh.name, mesh.material);
+  };
   for (const Mesh& mesh : scene.meshes)
     frame_mesh_material.push_back(resolve(mesh));
+  for (const Curves& c : scene.curves)
+    curves_material.push_back(resolve_name("curves", c.name, c.material));
   for (const auto& prototype : scene.prototypes) {
     prototype_mesh_material.emplace_back();
     for (const Mesh& mesh : prototype->meshes)
@@ -169,6 +188,63 @@ Vec3 offset_origin(Vec3 p, Vec3 n) {
   return p + n * (1e-4f * scale);
 }
 
+// A fibre at a ray hit, in world space, and its hair BSDF's parameters.
+struct Fibre {
+  Vec3 p;
+  Frame frame;  // s: along the fibre, n: towards wo across it, t = n x s (h is measured on t)
+  Vec3 normal;  // the tube's normal facing wo (round), the ribbon's facing wo (flat): an AOV
+  float radius = 0;
+  HairParams params;
+  RGB colour;  // the fibre's colour, for the albedo AOV
+};
+
+Fibre make_fibre(const FrameContext& frame, const RayQuery& ray, const RayHit& hit) {
+  const CurvesData& curves = frame.accel.curves(hit.curves);
+  const CurvePointAt at = evaluate_curve(curves, hit.primitive, hit.u, ray.time);
+  Fibre f;
+  f.p = ray.origin + ray.direction * hit.t;
+  f.radius = at.radius;
+  const Vec3 wo = normalize(-ray.direction);
+  Vec3 tangent = normalize(at.tangent);
+  if (!isfinite(tangent)) tangent = Frame(wo).s;
+  // The hair frame: x along the fibre, z the part of wo across it
+  Vec3 across = wo - tangent * dot(wo, tangent);
+  const float across_length = length(across);
+  across = across_length > 1e-6f ? across / across_length : Frame(tangent).s;
+  f.frame.s = tangent;
+  f.frame.n = across;
+  f.frame.t = cross(across, tangent);
+
+  // h: where the ray crossed the fibre, from the round tube's normal, or the ribbon's offset
+  float h = 0;
+  f.normal = across;
+  if (!basis_is_flat(curves.basis)) {
+    Vec3 n = normalize(hit.ng);
+    if (isfinite(n)) {
+      if (dot(n, wo) < 0) n = -n;
+      f.normal = n;
+      const Vec3 n_across = n - tangent * dot(n, tangent);
+      const float len = length(n_across);
+      if (len > 0) h = dot(n_across, f.frame.t) / len;
+    }
+  } else if (at.radius > 0) {
+    h = dot(f.p - at.position, f.frame.t) / at.radius;
+  }
+
+  const Material::Hair& m = frame.materials[size_t(frame.curves_material[size_t(hit.curves)])].hair;
+  const RGB dye =
+      curves.colours.empty() ? m.dye : curves.colours[curves.segment_strand[hit.primitive]];
+  f.params.h = std::clamp(h, -1.0f, 1.0f);
+  f.params.eta = m.ior;
+  f.params.beta_m = m.longitudinal_roughness;
+  f.params.beta_n = m.azimuthal_roughness;
+  f.params.alpha_degrees = m.cuticle_tilt_degrees;
+  f.params.sigma_a = hair_sigma_a_from_melanin(m.melanin, m.pheomelanin) +
+                     hair_sigma_a_from_colour(dye, m.azimuthal_roughness);
+  f.colour = hair_colour_from_sigma_a(f.params.sigma_a, m.azimuthal_roughness);
+  return f;
+}
+
 }  // namespace
 
 PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraRay& camera_ray) {
@@ -180,7 +256,7 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
   float prev_pdf = 0;  // BSDF density of the direction that led here
   Vec3 prev_p;
   float path_length = 0;
-  int diffuse_bounces = 0, glossy_bounces = 0;
+  int diffuse_bounces = 0, glossy_bounces = 0, hair_bounces = 0;
   RayQuery ray{camera_ray.origin, camera_ray.direction, 0, INFINITY, camera_ray.time, true};
 
   for (int bounce = 0;; ++bounce) {
@@ -206,6 +282,64 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
           out.radiance += beta * sun * power_heuristic(prev_pdf, lights.sun_pdf());
       }
       break;
+    }
+    if (hit.curves >= 0) {
+      // A fibre: the hair BSDF in the fibre's frame; it reflects and transmits, so there is no
+      // hemisphere test, and rays leaving it skip its own segment instead of an offset
+      path_length += hit.t;
+      const Fibre fibre = make_fibre(frame, ray, hit);
+      if (bounce == 0) {
+        out.hit = true;
+        out.albedo = fibre.colour;
+        out.normal = fibre.normal;
+        out.position = fibre.p;
+        out.depth = dot(fibre.p - frame.camera.position(), frame.camera.forward());
+      }
+      if (bounce >= settings.max_bounces) break;
+      const HairBsdf hair(fibre.params);
+      const Vec3 wo = fibre.frame.to_local(normalize(-ray.direction));
+      RayQuery leaving{fibre.p, {}, 0, INFINITY, ray.time, false};
+      leaving.skip_curves = hit.curves;
+      leaving.skip_segment = hit.primitive;
+      leaving.skip_distance = 4 * fibre.radius;
+
+      // Next-event estimation, as for surfaces
+      if (nee) {
+        const Sample4 l = sampler.get4d();
+        LightSample ls;
+        if (lights.sample(fibre.p, ray.time, l.v[2], {l.v[0], l.v[1]}, &ls) &&
+            !ls.radiance.is_black()) {
+          const Vec3 wi = fibre.frame.to_local(ls.wi);
+          const RGB f = hair.eval(wo, wi);
+          if (!f.is_black()) {
+            RayQuery shadow = leaving;
+            shadow.direction = ls.wi;
+            shadow.tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1 - 1e-4f);
+            ++out.rays;
+            if (!frame.accel.occluded(shadow)) {
+              const float w = power_heuristic(ls.pdf, hair.pdf(wo, wi));
+              out.radiance += beta * f * ls.radiance * (w / ls.pdf);
+            }
+          }
+        }
+      }
+
+      // Sample the hair BSDF for the next direction
+      const Sample4 b = sampler.get4d();
+      HairSample hs;
+      if (!hair.sample(wo, b.v[2], {b.v[0], b.v[1]}, &hs)) break;
+      if (++hair_bounces > settings.max_hair_bounces) break;
+      beta *= hs.f / hs.pdf;
+      prev_pdf = hs.pdf;
+      prev_p = fibre.p;
+      if (bounce + 1 >= settings.russian_roulette_depth) {
+        const float q = std::min(0.95f, beta.max_component());
+        if (!(b.v[3] < q)) break;
+        beta = beta / q;
+      }
+      leaving.direction = normalize(fibre.frame.to_world(hs.wi));
+      ray = leaving;
+      continue;
     }
     Surface s = make_surface(frame, ray, hit);
     path_length += hit.t;

@@ -28,6 +28,7 @@ class FrameContext {
   std::vector<Material> materials;  // the scene's, then the default grey
   std::vector<int> frame_mesh_material;
   std::vector<std::vector<int>> prototype_mesh_material;  // [prototype][mesh]
+  std::vector<int> curves_material;                       // [curves]
   std::vector<Mat4> instance_normal_matrix;               // inverse transpose per instance
   CameraModel camera;
   SunLight sun;

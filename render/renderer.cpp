@@ -27,6 +27,7 @@ void validate(const RenderSettings& s) {
   if (s.tile_size <= 0) throw std::invalid_argument("render: tile_size must be > 0");
   if (s.threads < 0) throw std::invalid_argument("render: threads must be >= 0");
   if (s.max_bounces < 0) throw std::invalid_argument("render: max_bounces must be >= 0");
+  if (s.max_hair_bounces < 0) throw std::invalid_argument("render: max_hair_bounces must be >= 0");
 }
 
 // Per-pixel accumulators, summed over the pixel's samples in sample order.
@@ -101,6 +102,9 @@ RenderResult Renderer::render(const Scene& scene, const RenderSettings& settings
     const int refits_before = impl_->accel.refits();
     impl_->accel.build(scene);
     result.stats.refitted = impl_->accel.refits() != refits_before;
+    result.stats.triangles = impl_->accel.triangle_count();
+    result.stats.curves = impl_->accel.strand_count();
+    result.stats.curve_segments = impl_->accel.curve_segment_count();
     const FrameContext frame(scene, settings, impl_->accel);
     const FilterSampler filter(settings.filter);
     const auto render_start = Clock::now();

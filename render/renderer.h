@@ -22,9 +22,12 @@ struct RenderStats {
   // Samples with a radiance component beyond +-kMaxRadiance (render/limits.h), Inf included:
   // clamped to it and kept, so the film and its variance stay finite.
   uint64_t clamped_samples = 0;
-  double build_seconds = 0;   // BVH builds for this frame
-  bool refitted = false;      // the frame's BVH was refitted from the previous frame's
-  double render_seconds = 0;  // tracing, after the builds
+  uint64_t triangles = 0;       // in the frame, each instance's copies counted
+  uint64_t curves = 0;          // strands (Curves::points_per_strand entries) in the frame
+  uint64_t curve_segments = 0;  // their cubic or linear segments (Embree primitives)
+  double build_seconds = 0;     // BVH builds for this frame
+  bool refitted = false;        // the frame's BVH was refitted from the previous frame's
+  double render_seconds = 0;    // tracing, after the builds
 };
 
 struct RenderResult {

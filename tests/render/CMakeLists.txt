@@ -2,7 +2,8 @@ liondance_test(render_test SOURCES library_versions_test.cpp
   colour_test.cpp environment_map_test.cpp exr_output_test.cpp gltf_scene_test.cpp oiio_texture_test.cpp preview_test.cpp
   render_gltf_cli_test.cpp
   # Light transport (docs/render.md)
-  bsdf_test.cpp bsdf_tables_test.cpp camera_test.cpp distribution_test.cpp filter_test.cpp integrator_test.cpp
+  bsdf_test.cpp bsdf_tables_test.cpp camera_test.cpp curves_test.cpp distribution_test.cpp filter_test.cpp
+  hair_bsdf_test.cpp integrator_test.cpp
   limits_test.cpp
   progress_test.cpp
   renderer_test.cpp sampler_test.cpp

@@ -11,39 +11,11 @@
 #include <random>
 #include <vector>
 
+#include "tests/render/chi_square.h"
+
 namespace lr = liondance::render;
 
 namespace {
-
-// Upper regularised incomplete gamma Q(a, x) (Numerical Recipes: series / continued fraction).
-double gamma_q(double a, double x) {
-  if (x <= 0) return 1;
-  const double gln = std::lgamma(a);
-  if (x < a + 1) {
-    double sum = 1 / a, term = sum, ap = a;
-    for (int n = 0; n < 10000; ++n) {
-      ap += 1;
-      term *= x / ap;
-      sum += term;
-      if (std::abs(term) < std::abs(sum) * 1e-15) break;
-    }
-    return 1 - sum * std::exp(-x + a * std::log(x) - gln);
-  }
-  double b = x + 1 - a, c = 1e300, d = 1 / b, h = d;
-  for (int i = 1; i < 10000; ++i) {
-    const double an = -i * (i - a);
-    b += 2;
-    d = an * d + b;
-    if (std::abs(d) < 1e-300) d = 1e-300;
-    c = b + an / c;
-    if (std::abs(c) < 1e-300) c = 1e-300;
-    d = 1 / d;
-    const double del = d * c;
-    h *= del;
-    if (std::abs(del - 1) < 1e-15) break;
-  }
-  return std::exp(-x + a * std::log(x) - gln) * h;
-}
 
 lr::Vec3 spherical(double theta, double phi) {
   return {float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
@@ -113,7 +85,7 @@ ChiSquare chi_square(const std::function<bool(lr::Vec2, float, lr::Vec3*)>& samp
     chi2 += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp;
     ++dof;
   }
-  return {gamma_q(0.5 * dof, 0.5 * chi2), integral, double(successes) / samples};
+  return {lr::testing::gamma_q(0.5 * dof, 0.5 * chi2), integral, double(successes) / samples};
 }
 
 void expect_sampling_matches_pdf(const lr::BsdfParams& params, float theta_o, const char* what) {
