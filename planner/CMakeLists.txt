@@ -2,9 +2,11 @@ add_library(liondance_planner
   configuration.cpp
   connection_bound.cpp
   field.cpp
+  high_stand.cpp
   layout.cpp
   layout_competition.cpp
   layout_fields.cpp
+  flight.cpp
   legality.cpp
   move.cpp
   plan_svg.cpp

@@ -7,4 +7,5 @@ liondance_test(planner_test
     layout_test.cpp
     plan_svg_test.cpp
     troupe_test.cpp
+    high_stand_test.cpp
   LIBS liondance::planner)
