@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/flight.h"
 #include "planner/move.h"
 #include "planner/text.h"
 
@@ -101,24 +102,25 @@ std::string grip_detail(const GripReach& grip, double separation, double dz) {
          format_text(": the tail dancer's hands hold the belt from %.3f to %.3f m", lo, hi);
 }
 
-// The lion's jump at moment t of the head dancer's flight (0 take-off, 1 landing); the tail
-// dancer is `lag` of a flight behind.
-Stance in_flight(const Piles& piles, const Configuration& from, const Configuration& to, double t,
-                 double lag) {
+// The lion's jump at moment s (airtimes from the head dancer's take-off; planner/flight.h):
+// each foot on its straight line over the ground, at its plates' height in proportion plus
+// its dancer's rise on the parabola.
+Stance in_flight(const Piles& piles, const Configuration& from, const Configuration& to,
+                 const LionFlight& flight, double s_time) {
   Stance s;
   for (int k = 0; k < kLegCount; ++k) {
-    const double u = k < kTailLeft ? t : std::clamp(t - lag, 0.0, 1.0);
+    const double u = k < kTailLeft ? flight.head_phase(s_time) : flight.tail_phase(s_time);
     const Pile& a = piles[from[k]];
     const Pile& b = piles[to[k]];
     s.p[k] = a.ground() + u * (b.ground() - a.ground());
-    s.z[k] = a.height + u * (b.height - a.height);
+    s.z[k] = a.height + u * (b.height - a.height) + flight_bump(flight.airtime, u);
   }
   s.frame();
   return s;
 }
 
 // The flight's conditions at one moment, with or without messages.
-bool flight_moment(const Stance& s, const Limits& limits, const char* when,
+bool flight_moment(const Stance& s, const Limits& limits, const std::string& when,
                    std::vector<Violation>* out) {
   bool ok = true;
   for (int b : {kTailLeft, kTailRight})
@@ -128,35 +130,49 @@ bool flight_moment(const Stance& s, const Limits& limits, const char* when,
       ok = false;
       if (out)
         out->push_back({Condition::kTailBehind,
-                        std::string(when) + ": " + leg_name(b) + " foot is not behind " +
-                            leg_name(a) +
+                        when + ": " + leg_name(b) + " foot is not behind " + leg_name(a) +
                             format_text(" (%.3f m ahead of it along the facing)", -ahead)});
     }
   if (s.separation2 > limits.max_separation * limits.max_separation) {
     ok = false;
     if (out)
-      out->push_back(
-          {Condition::kSeparation,
-           std::string(when) + format_text(": dancers %.3f m apart (max_separation %.3g)",
-                                           s.separation, limits.max_separation)});
+      out->push_back({Condition::kSeparation,
+                      when + format_text(": dancers %.3f m apart (max_separation %.3g)",
+                                         s.separation, limits.max_separation)});
   }
   if (limits.grip.enabled() && !limits.grip.holds(s.separation, s.dz)) {
     ok = false;
     if (out)
-      out->push_back({Condition::kGrip,
-                      std::string(when) + ": " + grip_detail(limits.grip, s.separation, s.dz)});
+      out->push_back(
+          {Condition::kGrip, when + ": " + grip_detail(limits.grip, s.separation, s.dz)});
   }
   return ok;
 }
 
+std::string moment_name(const LionFlight& f, double s) {
+  if (s == 1.0) return "as the head dancer lands";
+  if (s == f.lag && f.lag > 0.0) return "as the tail dancer leaves";
+  if (s == 0.5 * f.span()) return "at mid-flight";
+  return format_text("%.2f s into the flight", s * f.airtime);
+}
+
 bool flight(const Piles& piles, const Limits& limits, const Configuration& from,
             const Configuration& to, std::vector<Violation>* out) {
-  const double lag = std::clamp(limits.lion_jump_lag, 0.0, 1.0);
-  bool ok = flight_moment(in_flight(piles, from, to, 0.5, lag), limits, "at mid-flight", out);
-  if (lag > 0.0 && (ok || out))
-    ok = flight_moment(in_flight(piles, from, to, 1.0, lag), limits, "as the head dancer lands",
-                       out) &&
-         ok;
+  const LionFlight f = lion_flight(piles, from, to, limits.lion_jump_lag);
+  bool ok = true;
+  for (double s : flight_moments(f)) {
+    const Stance at = in_flight(piles, from, to, f, s);
+    if (out) {
+      std::vector<Violation> here;
+      if (!flight_moment(at, limits, moment_name(f, s), &here) && ok) {
+        ok = false;
+        for (Violation& v : here)
+          out->push_back(std::move(v));  // the first failing moment
+      }
+    } else if (!flight_moment(at, limits, std::string(), nullptr)) {
+      return false;
+    }
+  }
   return ok;
 }
 

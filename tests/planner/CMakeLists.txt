@@ -8,4 +8,5 @@ liondance_test(planner_test
     plan_svg_test.cpp
     troupe_test.cpp
     high_stand_test.cpp
+    flight_test.cpp
   LIBS liondance::planner)

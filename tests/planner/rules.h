@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/flight.h"
 #include "planner/limits.h"
 #include "planner/pile.h"
 
@@ -102,18 +103,29 @@ inline bool foot_ok(const std::vector<P>& p, const lp::Limits& l, int from, int 
   return l.max_jump > 0 && d <= l.max_jump && dz <= l.max_jump_up && -dz <= l.max_jump_down;
 }
 
-// The lion's jump in flight: at mid-flight, and as the head dancer lands when the tail dancer
-// lags; feet in straight lines, heights in proportion; L2, L5's maximum, L7.
+// The lion's jump in flight (planner/flight.h): both dancers on parabolas of the longer one's
+// airtime, the tail dancer `lag` of it behind; feet in straight lines over the ground; L2,
+// L5's maximum and L7 at evenly spaced moments and where the tail dancer leaves and the head
+// dancer lands.
 inline bool flight_ok(const std::vector<P>& p, const lp::Limits& l, const Q& a, const Q& b) {
   const double lag = std::clamp(l.lion_jump_lag, 0.0, 1.0);
-  for (double t : {0.5, 1.0}) {
-    if (t == 1.0 && lag == 0.0) break;
+  double airtime = 0.0;
+  for (int d = 0; d < 2; ++d) {
+    const double dx = 0.5 * (p[b[2 * d]].x + p[b[2 * d + 1]].x - p[a[2 * d]].x - p[a[2 * d + 1]].x);
+    const double dy = 0.5 * (p[b[2 * d]].y + p[b[2 * d + 1]].y - p[a[2 * d]].y - p[a[2 * d + 1]].y);
+    const double dz = 0.5 * (p[b[2 * d]].z + p[b[2 * d + 1]].z - p[a[2 * d]].z - p[a[2 * d + 1]].z);
+    airtime = std::max(airtime, lp::jump_airtime(std::hypot(dx, dy), dz));
+  }
+  std::vector<double> moments{lag, 1.0};
+  for (int i = 1; i <= lp::kFlightSamples; ++i)
+    moments.push_back((1.0 + lag) * i / (lp::kFlightSamples + 1));
+  for (double t : moments) {
     std::array<std::array<double, 3>, 4> f;
     for (int k = 0; k < 4; ++k) {
-      const double u = k < 2 ? t : std::clamp(t - lag, 0.0, 1.0);
+      const double u = std::clamp(k < 2 ? t : t - lag, 0.0, 1.0);
       const P &from = p[a[k]], &to = p[b[k]];
       f[k] = {from.x + u * (to.x - from.x), from.y + u * (to.y - from.y),
-              from.z + u * (to.z - from.z)};
+              from.z + u * (to.z - from.z) + 0.5 * 9.81 * airtime * airtime * u * (1.0 - u)};
     }
     const Frame s = frame(f);
     if (!tail_behind(f, s) || s.sep > l.max_separation) return false;
