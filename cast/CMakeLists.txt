@@ -10,6 +10,8 @@ add_library(liondance_cast
   costume_stretch.cpp
   gltf_builder.cpp
   gltf_io.cpp
+  groom.cpp
+  groom_regions.cpp
   lion_head.cpp
   lion_rig.cpp
   mesh_builder.cpp

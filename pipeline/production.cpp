@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <utility>
 
 #include "anim/performance.h"
 #include "cast/cast.h"
+#include "cast/groom.h"
 #include "cast/lion_rig.h"
 #include "cast/skinning.h"
 #include "pipeline/performance_cache.h"
@@ -55,6 +57,24 @@ CameraProblem camera_problem(const shot::CameraInput& c, const std::array<double
   return {};
 }
 
+// Fur is on unless LIONDANCE_FUR=off (a stand-in for a shot field that turns it off).
+bool fur_enabled() {
+  const char* v = std::getenv("LIONDANCE_FUR");
+  return !(v && (std::string(v) == "off" || std::string(v) == "0"));
+}
+
+// The hair material of a fur region: dyed fibres (the strands' colours replace the dye).
+render::Material fur_material(const cast::GroomRegion& region, const render::RGB& dye) {
+  render::Material m;
+  m.name = region.material;
+  m.base_colour = dye;
+  m.hair.melanin = 0.0f;
+  m.hair.dye = dye;
+  m.hair.longitudinal_roughness = 0.35f;
+  m.hair.azimuthal_roughness = 0.5f;
+  return m;
+}
+
 }  // namespace
 
 struct Production::Impl {
@@ -63,9 +83,19 @@ struct Production::Impl {
   bool performance_from_cache = false;
   std::unique_ptr<anim::Performance> performance;
   std::unique_ptr<cast::Cast> cast;
+  std::unique_ptr<cast::Groom> groom;  // null: no fur
+  std::vector<render::Material> fur_materials;
+  std::array<render::RGB, 3> to_working{};  // linear Rec.709 primaries in the working space
   std::unique_ptr<render::ColourConfig> colour;
   Stage stage;
   double path_heading = 0.0;  // radians, the lion's overall direction of travel
+
+  // A linear Rec.709 colour in the working space, kept in (0, 1] (hair dyes).
+  render::RGB working(const std::array<float, 3>& c) const {
+    render::RGB w = c[0] * to_working[0] + c[1] * to_working[1] + c[2] * to_working[2];
+    return render::RGB{std::clamp(w.r, 1e-3f, 1.0f), std::clamp(w.g, 1e-3f, 1.0f),
+                       std::clamp(w.b, 1e-3f, 1.0f)};
+  }
 
   // The lion's centre at time t (mean of the four soles, raised to the body).
   std::array<double, 3> centre(double t) const {
@@ -157,6 +187,24 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
     throw ProductionError(shot.file + ": /output/colour_config: " + e.what(), 2);
   }
   d.stage = make_stage(shot, *d.cast, *d.colour);
+  {
+    const std::string lin = d.colour->linear_rec709(), work = d.colour->working_space();
+    for (int i = 0; i < 3; ++i) {
+      std::array<float, 3> c{0, 0, 0};
+      c[i] = 1.0f;
+      const auto w = lin.empty() ? c : d.colour->convert(c, lin, work);
+      d.to_working[i] = render::RGB{w[0], w[1], w[2]};
+    }
+  }
+  if (fur_enabled()) {
+    d.groom = std::make_unique<cast::Groom>(*d.cast);
+    for (const cast::GroomRegion& r : d.groom->regions()) {
+      if (std::any_of(d.fur_materials.begin(), d.fur_materials.end(),
+                      [&](const render::Material& m) { return m.name == r.material; }))
+        continue;
+      d.fur_materials.push_back(fur_material(r, d.working(r.colour)));
+    }
+  }
   if (shot.lighting.sky.type == shot::SkyInput::Type::kImage) {
     render::EnvironmentMapOptions env;
     env.intensity = float(shot.lighting.sky.intensity);
@@ -217,6 +265,7 @@ render::Scene Production::scene(int frame) const {
   scene.prototypes = {d.stage.prototype};
   scene.instances = {{0, render::Mat4::identity()}};
   scene.materials = d.stage.materials;
+  scene.materials.insert(scene.materials.end(), d.fur_materials.begin(), d.fur_materials.end());
   scene.sun = d.stage.sun;
   scene.environment = d.stage.environment;
 
@@ -248,6 +297,38 @@ render::Scene Production::scene(int frame) const {
       if (!n.empty()) mesh.normals.push_back(std::move(n));
     }
     scene.meshes.push_back(std::move(mesh));
+  }
+
+  // Fur on the skinned meshes, one Curves per region (its hair material), y up.
+  if (d.groom) {
+    const cast::Strands strands = d.groom->strands(meshes);
+    const std::size_t pps = std::size_t(strands.points_per_strand);
+    std::vector<render::Curves> fur(strands.region_names.size());
+    std::vector<std::size_t> count(fur.size(), 0);
+    for (std::uint16_t r : strands.region)
+      ++count[r];
+    for (std::size_t r = 0; r < fur.size(); ++r) {
+      fur[r].name = "fur/" + strands.region_names[r];
+      fur[r].material = strands.region_materials[r];
+      fur[r].basis = render::Curves::Basis::kFlatLinear;  // sub-pixel fibres at shot distances
+      fur[r].control_points.resize(strands.xyzr_per_step.size());
+      for (auto& step : fur[r].control_points)
+        step.reserve(count[r] * pps);
+      fur[r].points_per_strand.assign(count[r], std::uint32_t(pps));
+      fur[r].colours.reserve(count[r]);
+    }
+    for (std::size_t i = 0; i < strands.strand_count(); ++i) {
+      render::Curves& c = fur[strands.region[i]];
+      for (std::size_t k = 0; k < strands.xyzr_per_step.size(); ++k) {
+        const float* p = &strands.xyzr_per_step[k][4 * pps * i];
+        for (std::size_t j = 0; j < pps; ++j, p += 4)
+          c.control_points[k].push_back({y_up(p[0], p[1], p[2]), p[3]});
+      }
+      const float* rgb = &strands.colour[3 * i];
+      c.colours.push_back(d.working({rgb[0], rgb[1], rgb[2]}));
+    }
+    for (render::Curves& c : fur)
+      if (!c.points_per_strand.empty()) scene.curves.push_back(std::move(c));
   }
 
   // Camera (looking straight down or up, Mat4::look_at turns the image's up to the shot's +y)
