@@ -29,3 +29,9 @@ liondance_target_defaults(anim_bench)
 # "Benchmark"; budget 5 ms).
 target_sources(anim_bench PRIVATE skinning_bench.cpp)
 target_link_libraries(anim_bench PRIVATE liondance::cast)
+
+# A frame with and without 100k hair strands, interleaved, and the time ratio (docs/render.md).
+add_executable(fur_bench fur_bench.cpp)
+target_link_libraries(fur_bench PRIVATE liondance::render)
+target_include_directories(fur_bench PRIVATE ${PROJECT_SOURCE_DIR})
+liondance_target_defaults(fur_bench)

@@ -64,15 +64,16 @@ RGB hair_sigma_a_from_colour(RGB colour, float beta_n) {
 namespace hair {
 
 float bessel_i0(float x) {
-  // Power series sum (x^2 / 4)^i / (i!)^2, summed until the terms stop counting.
-  const double q = double(x) * double(x) / 4;
-  double sum = 1, term = 1;
-  for (int i = 1; i < 100; ++i) {
-    term *= q / (double(i) * double(i));
+  // Power series sum (x^2 / 4)^i / (i!)^2, summed until the terms fall below float precision
+  // (at most ~30 terms for the x <= 12 it is used at).
+  const float q = x * x / 4;
+  float sum = 1, term = 1;
+  for (int i = 1; i < 64; ++i) {
+    term *= q / float(i * i);
     sum += term;
-    if (term < sum * 1e-10) break;
+    if (term < sum * 3e-8f) break;
   }
-  return float(sum);
+  return sum;
 }
 
 float log_bessel_i0(float x) {
@@ -180,38 +181,38 @@ HairBsdf::Outgoing HairBsdf::outgoing(Vec3 wo) const {
   return o;
 }
 
-RGB HairBsdf::eval(Vec3 wo, Vec3 wi) const {
-  const Outgoing o = outgoing(wo);
+void HairBsdf::evaluate(const Outgoing& o, Vec3 wi, RGB* f, float* pdf) const {
   const float sin_theta_i = std::clamp(wi.x, -1.0f, 1.0f);
   const float cos_theta_i = safe_sqrt(1 - sin_theta_i * sin_theta_i);
   const float dphi = std::atan2(wi.z, wi.y) - o.phi_o;
   RGB sum(0.0f);
+  float density = 0;
   for (int p = 0; p < kPMax; ++p) {
     const float np =
         hair::trimmed_logistic(std::remainder(dphi - phi(p, o.gamma_o, o.gamma_t), 2 * kPi), s_);
-    sum += o.ap.a[p] *
-           (hair::mp(cos_theta_i, o.cos_theta_op[p], sin_theta_i, o.sin_theta_op[p], v_[p]) * np);
+    const float mn =
+        hair::mp(cos_theta_i, o.cos_theta_op[p], sin_theta_i, o.sin_theta_op[p], v_[p]) * np;
+    sum += o.ap.a[p] * mn;
+    density += o.ap_pdf[p] * mn;
   }
-  sum += o.ap.a[kPMax] *
-         (hair::mp(cos_theta_i, o.cos_theta_o, sin_theta_i, o.sin_theta_o, v_[kPMax]) / (2 * kPi));
-  return sum;
+  const float residual =
+      hair::mp(cos_theta_i, o.cos_theta_o, sin_theta_i, o.sin_theta_o, v_[kPMax]) / (2 * kPi);
+  *f = sum + o.ap.a[kPMax] * residual;
+  *pdf = density + o.ap_pdf[kPMax] * residual;
+}
+
+RGB HairBsdf::eval(Vec3 wo, Vec3 wi, float* pdf) const {
+  RGB f;
+  float density;
+  evaluate(outgoing(wo), wi, &f, &density);
+  if (pdf) *pdf = density;
+  return f;
 }
 
 float HairBsdf::pdf(Vec3 wo, Vec3 wi) const {
-  const Outgoing o = outgoing(wo);
-  const float sin_theta_i = std::clamp(wi.x, -1.0f, 1.0f);
-  const float cos_theta_i = safe_sqrt(1 - sin_theta_i * sin_theta_i);
-  const float dphi = std::atan2(wi.z, wi.y) - o.phi_o;
-  float pdf = 0;
-  for (int p = 0; p < kPMax; ++p) {
-    const float np =
-        hair::trimmed_logistic(std::remainder(dphi - phi(p, o.gamma_o, o.gamma_t), 2 * kPi), s_);
-    pdf += o.ap_pdf[p] *
-           hair::mp(cos_theta_i, o.cos_theta_op[p], sin_theta_i, o.sin_theta_op[p], v_[p]) * np;
-  }
-  pdf += o.ap_pdf[kPMax] *
-         hair::mp(cos_theta_i, o.cos_theta_o, sin_theta_i, o.sin_theta_o, v_[kPMax]) / (2 * kPi);
-  return pdf;
+  float density;
+  eval(wo, wi, &density);
+  return density;
 }
 
 bool HairBsdf::sample(Vec3 wo, float u_lobe, Vec2 u, HairSample* out) const {
@@ -245,8 +246,7 @@ bool HairBsdf::sample(Vec3 wo, float u_lobe, Vec2 u, HairSample* out) const {
                          : 2 * kPi * u_phi;
   const float phi_i = o.phi_o + dphi;
   out->wi = {sin_theta_i, cos_theta_i * std::cos(phi_i), cos_theta_i * std::sin(phi_i)};
-  out->f = eval(wo, out->wi);
-  out->pdf = pdf(wo, out->wi);
+  evaluate(o, out->wi, &out->f, &out->pdf);
   return out->pdf > 0 && std::isfinite(out->pdf);
 }
 

@@ -54,7 +54,8 @@ class HairBsdf {
   static constexpr int kPMax = 3;
   explicit HairBsdf(const HairParams& params);
 
-  RGB eval(Vec3 wo, Vec3 wi) const;
+  // S(wo, wi), and the density sample() draws wi with when `pdf` is given (one pass for both).
+  RGB eval(Vec3 wo, Vec3 wi, float* pdf = nullptr) const;
   float pdf(Vec3 wo, Vec3 wi) const;
   // Chooses a lobe with u_lobe (reused, rescaled, for the azimuth), theta_i with u.x and the
   // cone around it with u.y. False when no direction was made.
@@ -72,6 +73,7 @@ class HairBsdf {
     float sin_theta_op[kPMax], cos_theta_op[kPMax];  // theta_o tilted by the cuticle, per lobe
   };
   Outgoing outgoing(Vec3 wo) const;
+  void evaluate(const Outgoing& o, Vec3 wi, RGB* f, float* pdf) const;
   float phi(int p, float gamma_o, float gamma_t) const;
 
   float h_, eta_;

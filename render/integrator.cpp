@@ -310,14 +310,15 @@ PathSample trace_path(const FrameContext& frame, Sampler& sampler, const CameraR
         if (lights.sample(fibre.p, ray.time, l.v[2], {l.v[0], l.v[1]}, &ls) &&
             !ls.radiance.is_black()) {
           const Vec3 wi = fibre.frame.to_local(ls.wi);
-          const RGB f = hair.eval(wo, wi);
+          float hair_pdf = 0;
+          const RGB f = hair.eval(wo, wi, &hair_pdf);
           if (!f.is_black()) {
             RayQuery shadow = leaving;
             shadow.direction = ls.wi;
             shadow.tfar = std::isinf(ls.distance) ? INFINITY : ls.distance * (1 - 1e-4f);
             ++out.rays;
             if (!frame.accel.occluded(shadow)) {
-              const float w = power_heuristic(ls.pdf, hair.pdf(wo, wi));
+              const float w = power_heuristic(ls.pdf, hair_pdf);
               out.radiance += beta * f * ls.radiance * (w / ls.pdf);
             }
           }
