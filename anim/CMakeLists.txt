@@ -12,6 +12,7 @@ add_library(liondance_anim
   keys.cpp
   posture.cpp
   grip.cpp
+  high_stand.cpp
   legs.cpp
   quality.cpp
 )

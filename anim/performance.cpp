@@ -157,6 +157,7 @@ DancerPoses Performance::pose_at(double t) const {
 
 DancerPoses Performance::evaluate(double t, bool with_tail) const {
   t = std::clamp(t, 0.0, duration());
+  if (high_stand_ && t > step_begin(steps())) return evaluate_high_stand(t);
   DancerPoses out;
   const Located at = locate(t);
   for (int leg = 0; leg < 4; ++leg)

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@
 #include "planner/troupe.h"
 
 namespace liondance::anim {
+
+struct HighStand;  // anim/high_stand.h
 
 enum Dancer : int { kHeadDancer = 0, kTailDancer = 1 };
 inline int dancer_of_leg(int leg) {
@@ -234,6 +237,12 @@ class Performance {
   // Foot of `leg` at time t (planted or swinging), without posing the bodies.
   FootState foot_at(int leg, double t) const;
 
+  // The high stand after the last configuration (anim/high_stand.h): the head dancer jumps up
+  // onto the tail dancer's thighs and stands there to the end of the shot. Throws
+  // std::invalid_argument where the last configuration does not admit it (planner/high_stand.h).
+  void finish_in_high_stand();
+  const HighStand* high_stand() const { return high_stand_.get(); }
+
  private:
   struct Located {
     std::size_t step;
@@ -292,6 +301,11 @@ class Performance {
   std::vector<Action> actions_;
   std::vector<std::array<KeyPosture, 2>> keys_;
   std::size_t search_poses_ = 0;
+
+  // The high stand (high_stand.cpp): evaluate goes there after step_begin(steps()).
+  DancerPoses evaluate_high_stand(double t) const;
+  std::shared_ptr<const HighStand> high_stand_;
+  double high_stand_seconds_ = 0.0;
 };
 
 // The middle of the sole's front (toe) edge in the foot frame: where a planted foot is locked

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "anim/body.h"
+#include "anim/high_stand.h"
 
 namespace liondance::anim {
 
@@ -195,6 +196,7 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
       }
       r.penetration_mm = std::max(r.penetration_mm, 1e3 * sole_penetration(sole, piles));
       if (f.planted) continue;
+      if (f.swing < 0 && f.flight < 0) continue;  // on the partner's thighs: below
       // A swinging foot over plates other than its own two; a flying one over any but its
       // dancer's take-off and landing plates.
       auto own = [&](std::size_t k) {
@@ -239,6 +241,11 @@ QualityReport measure_quality(const Performance& perf, const QualityOptions& opt
       r.min_body_distance_m = c.distance;
       r.closest_parts =
           std::string("head:") + body_part_name(c.part_a) + " / tail:" + body_part_name(c.part_b);
+    }
+    if (const ThighContact on = thigh_contact(perf, p, t); on.on) {
+      ++r.thigh_samples;
+      r.thigh_penetration_mm = std::max(r.thigh_penetration_mm, 1e3 * on.penetration);
+      r.thigh_gap_mm = std::max(r.thigh_gap_mm, 1e3 * on.gap);
     }
     jerk.add(p, dt);
   }
@@ -298,6 +305,9 @@ std::string describe(const QualityReport& r) {
   add("closest approach of the dancers: %.4f m (%s); interpenetration %.4f mm",
       r.min_body_distance_m, r.closest_parts.c_str(), r.interpenetration_mm);
   add("tail grip gap: %.2f mm", r.max_grip_gap_mm);
+  if (r.thigh_samples > 0)
+    add("high stand: %d samples on the thighs, soles %.2f mm into them, %.2f mm above at most",
+        r.thigh_samples, r.thigh_penetration_mm, r.thigh_gap_mm);
   add("tail hands off the waist (> 50 mm): %.1f %% of samples", 100.0 * r.grip_off_fraction);
   add("max joint jerk: %.1f m/s^3", r.max_joint_jerk);
   add("dimensionless swing jerk: max %.0f, mean %.0f", r.max_dimensionless_jerk,

@@ -49,6 +49,12 @@ struct QualityReport {
   double interpenetration_mm = 0.0;  // max(0, -min_body_distance)
   std::string closest_parts;         // e.g. "tail:head / head:waist"
   double max_grip_gap_mm = 0.0;      // tail dancer's hands short of the head dancer's waist
+  // The high stand (anim/high_stand.h): samples with the head dancer on the tail dancer's
+  // thighs, how deep its soles go into them, and how far a sole's lowest point stays above its
+  // thigh (it should rest on it).
+  int thigh_samples = 0;
+  double thigh_penetration_mm = 0.0;
+  double thigh_gap_mm = 0.0;
   // Share of the samples where they stop more than kGripOffMm short (the hands visibly off).
   double grip_off_fraction = 0.0;
   static constexpr double kGripOffMm = 50.0;

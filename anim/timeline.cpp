@@ -79,7 +79,7 @@ double Performance::step_begin(std::size_t step) const {
 }
 
 double Performance::duration() const {
-  return step_begin(steps()) + rhythm_.hold_seconds();
+  return step_begin(steps()) + high_stand_seconds_ + rhythm_.hold_seconds();
 }
 
 int Performance::frame_count(double fps) const {
