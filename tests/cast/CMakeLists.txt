@@ -37,3 +37,16 @@ foreach(mode linear cubic)
     -b --factory-startup --python-exit-code 1
     --python ${PROJECT_SOURCE_DIR}/scripts/blender-import-check.py -- ${_glb})
 endforeach()
+
+# Blender sees the lion head's bones (jaw, eyelids, ears, brow under lion_head, animated) when it
+# imports the exported shot. Skipped (not failed) where Blender is not installed.
+if(LIONDANCE_BLENDER)
+  add_test(NAME blender_head_bones
+           COMMAND ${LIONDANCE_BLENDER} -b --factory-startup --python-exit-code 1
+                   --python ${CMAKE_CURRENT_SOURCE_DIR}/blender_head_bones.py --
+                   ${CMAKE_CURRENT_BINARY_DIR}/exported_shot_linear.glb)
+else()
+  add_test(NAME blender_head_bones COMMAND sh -c "echo 'blender not found: skipped'; exit 77")
+endif()
+set_tests_properties(blender_head_bones PROPERTIES FIXTURES_REQUIRED exported_shot_linear
+                     SKIP_RETURN_CODE 77)
