@@ -1,6 +1,7 @@
 // The cost of fur: one frame of a lit ground and sphere rendered with and without a patch of
-// 100 000 round B-spline strands (6 points, 4 segments each) on the ground, interleaved
-// (without, with, without, with, ...), and the time ratio. docs/render.md has the table.
+// 100 000 B-spline strands (6 points, 3 segments each) on the ground, as round tubes and as flat
+// ribbons, interleaved (without, round, flat, without, ...), and the time ratios.
+// docs/render.md has the table.
 //
 //   build/bin/fur_bench [--runs N] [--strands N] [--spp N] [--threads N] [--ppm fur.ppm]
 //
@@ -53,10 +54,11 @@ lr::Mesh sphere(lr::Vec3 c, float r, int rings, int segments) {
 
 // Strands rooted uniformly on a 1 x 1 m square, 4-6 cm long, leaning and curling at random,
 // tapering from 0.3 mm to 0.05 mm, each with its own colour.
-lr::Curves fur_patch(int strands) {
+lr::Curves fur_patch(int strands, lr::Curves::Basis basis) {
   lr::Curves c;
   c.name = "fur";
   c.material = "fur";
+  c.basis = basis;
   c.control_points.resize(1);
   c.control_points[0].reserve(size_t(strands) * 6);
   c.points_per_strand.assign(size_t(strands), 6);
@@ -67,7 +69,7 @@ lr::Curves fur_patch(int strands) {
     const float length = 0.04f + 0.02f * u(rng);
     const float lean = 0.6f * u(rng), heading = 2 * lr::kPi * u(rng);
     const lr::Vec3 side{std::cos(heading), 0, std::sin(heading)};
-    // The root and tip points repeated so that the B-spline starts and ends on them.
+    // Root and tip given twice: the B-spline starts and ends within a sixth of a span of them.
     const float ts[6] = {0, 0, 0.35f, 0.7f, 1, 1};
     for (float t : ts) {
       const float bend = lean * t * t;
@@ -80,7 +82,7 @@ lr::Curves fur_patch(int strands) {
   return c;
 }
 
-lr::Scene scene(int strands) {
+lr::Scene scene(int strands, lr::Curves::Basis basis = lr::Curves::Basis::kRoundBSpline) {
   lr::Scene s;
   lr::Material floor;
   floor.name = "floor";
@@ -97,7 +99,7 @@ lr::Scene scene(int strands) {
   fur.hair.azimuthal_roughness = 0.4f;
   s.materials = {floor, ball, fur};
   s.meshes = {ground(5), sphere({0.35f, 0.15f, -0.2f}, 0.15f, 24, 48)};
-  if (strands > 0) s.curves = {fur_patch(strands)};
+  if (strands > 0) s.curves = {fur_patch(strands, basis)};
   s.sun.enabled = true;
   s.sun.direction = {0.6f, 1, 0.4f};
   s.sun.irradiance = lr::RGB(3.0f);
@@ -146,26 +148,28 @@ int main(int argc, char** argv) {
   settings.height = 180;
   settings.spp = spp;
   settings.threads = threads;
-  const lr::Scene bare = scene(0), furry = scene(strands);
+  const lr::Scene bare = scene(0), round = scene(strands),
+                  flat = scene(strands, lr::Curves::Basis::kFlatBSpline);
+  const char* names[3] = {"no fur", "round", "flat"};
   std::printf("%d strands, %dx%d, %d spp, %d runs each, interleaved\n", strands, settings.width,
               settings.height, spp, runs);
-  double bare_total = 0, fur_total = 0;
+  double total[3] = {0, 0, 0};
   for (int r = 0; r < runs; ++r) {
-    for (const lr::Scene* s : {&bare, &furry}) {
+    for (int k = 0; k < 3; ++k) {
+      const lr::Scene* s = k == 0 ? &bare : k == 1 ? &round : &flat;
       const auto t0 = std::chrono::steady_clock::now();
       const lr::RenderResult result = lr::render(*s, settings);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const bool fur = s == &furry;
-      (fur ? fur_total : bare_total) += seconds;
+      total[k] += seconds;
       std::printf("%-8s %.3f s (build %.3f s), %.2f M rays, %llu triangles, %llu curves\n",
-                  fur ? "fur" : "no fur", seconds, result.stats.build_seconds,
-                  double(result.stats.rays) * 1e-6,
+                  names[k], seconds, result.stats.build_seconds, double(result.stats.rays) * 1e-6,
                   static_cast<unsigned long long>(result.stats.triangles),
                   static_cast<unsigned long long>(result.stats.curves));
-      if (fur && r == 0 && !ppm.empty()) write_ppm(ppm, result.film);
+      if (k == 1 && r == 0 && !ppm.empty()) write_ppm(ppm, result.film);
     }
   }
-  std::printf("fur / no fur: %.2f\n", fur_total / bare_total);
+  std::printf("round fur / no fur: %.2f, flat fur / no fur: %.2f\n", total[1] / total[0],
+              total[2] / total[0]);
   return 0;
 }
