@@ -245,6 +245,7 @@ int run_animate(const AnimateArgs& args) {
 
   auto performance =
       std::make_unique<anim::Performance>(input.piles, plan.configurations, shot.animation.rhythm);
+  if (input.finish == planner::Finish::kHighStand) performance->finish_in_high_stand();
   std::unique_ptr<cast::Cast> cast;
   try {
     cast = std::make_unique<cast::Cast>(pipeline::make_shot_cast(shot, *performance));

@@ -66,6 +66,31 @@ ordered_json moves_json(const std::vector<planner::Move>& moves) {
   return out;
 }
 
+double rounded(double x) {
+  return std::round(x * 1e3) / 1e3;
+}
+
+// The high stand after the last configuration, as one more move: the head dancer's feet from
+// their plates onto the tail dancer's thighs.
+ordered_json high_stand_json(const planner::HighStandPose& pose, const planner::Configuration& goal,
+                             std::size_t configuration) {
+  ordered_json legs = ordered_json::array();
+  for (int side = 0; side < 2; ++side) {
+    const planner::Point3& s = pose.head_sole[side];
+    legs.push_back({{"leg", side + 1},
+                    {"from", goal[side]},
+                    {"onto", side == 0 ? "tail dancer's left thigh" : "tail dancer's right thigh"},
+                    {"distance", rounded(pose.jump[side])},
+                    {"dz", rounded(pose.climb[side])},
+                    {"sole", {rounded(s.x), rounded(s.y), rounded(s.z)}}});
+  }
+  return {{"kind", "high_stand"},
+          {"configuration", configuration},
+          {"tail_hip_height", rounded(pose.tail_hip_height)},
+          {"head_hip_height", rounded(pose.head_hip_height)},
+          {"legs", std::move(legs)}};
+}
+
 // "14 steps, 3 jumps, 2 lion jumps, 1 pivot": the pivots come on top of the transitions.
 std::string moves_summary(const std::vector<planner::Move>& moves) {
   int count[4] = {};
@@ -91,6 +116,9 @@ ordered_json plan_json(const pipeline::ShotPlan& shot_plan, const std::string& s
       configurations.push_back(configuration_json(q));
     j["configurations"] = std::move(configurations);
     j["moves"] = moves_json(shot_plan.moves);
+    if (shot_plan.high_stand)
+      j["moves"].push_back(high_stand_json(*shot_plan.high_stand, plan.configurations.back(),
+                                           plan.configurations.size() - 1));
     ordered_json footsteps = ordered_json::array();
     for (const planner::Footstep& f : plan.footsteps())
       footsteps.push_back({{"leg", f.leg + 1}, {"from", f.from}, {"to", f.to}});
@@ -211,16 +239,20 @@ int run_plan(const PlanArgs& args) {
       drawn.push_back(*plan.closest);  // where the search got stuck
     planner::SvgOptions svg;
     svg.title = svg_title(shot.file, plan);
+    if (shot_plan.high_stand)
+      for (const planner::Point3& p : shot_plan.high_stand->head_sole)
+        svg.high_stand.push_back({p.x, p.y});
     write_file_atomically(args.svg, planner::plan_svg(input.piles, drawn, svg));
   }
 
   if (args.json) {
     std::cout << text;
   } else if (plan.status == planner::PlanStatus::kFound) {
-    std::cout << fmt::format("{}: found, {} moves ({}), cost {:.3f} ({}", shot.file,
-                             plan.configurations.empty() ? 0 : plan.configurations.size() - 1,
-                             moves_summary(shot_plan.moves), plan.cost,
-                             planner::algorithm_name(plan.algorithm));
+    std::cout << fmt::format(
+        "{}: found, {} moves ({}), cost {:.3f} ({}", shot.file,
+        plan.configurations.empty() ? 0 : plan.configurations.size() - 1,
+        moves_summary(shot_plan.moves) + (shot_plan.high_stand ? ", then the high stand" : ""),
+        plan.cost, planner::algorithm_name(plan.algorithm));
     if (std::isfinite(plan.bound)) std::cout << fmt::format(", within {:g}x optimal", plan.bound);
     std::cout << fmt::format("), expanded {}, generated {}, {:.3f} ms", plan.expanded,
                              plan.generated, 1e3 * plan.seconds);

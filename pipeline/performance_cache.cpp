@@ -76,6 +76,8 @@ CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan
     try {
       out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
                                                             shot.animation.rhythm, search);
+      if (shot.planner.finish == planner::Finish::kHighStand)
+        out.performance->finish_in_high_stand();
       out.from_cache = true;
       return out;
     } catch (const std::invalid_argument&) {
@@ -84,6 +86,7 @@ CachedPerformance cached_performance(const shot::Shot& shot, const planner::Plan
   }
   out.performance = std::make_unique<anim::Performance>(shot.planner.piles, plan.configurations,
                                                         shot.animation.rhythm);
+  if (shot.planner.finish == planner::Finish::kHighStand) out.performance->finish_in_high_stand();
   search = out.performance->search();
   std::ostringstream text;
   text << "liondance-performance " << key << " " << search.keys.size() << " "

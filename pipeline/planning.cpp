@@ -18,6 +18,20 @@ GripMargin grip_margin(const planner::Piles& piles, const planner::Limits& limit
 
 ShotPlan plan_shot(const shot::PlannerInput& input, const planner::SearchOptions& options) {
   ShotPlan out;
+  if (input.finish == planner::Finish::kHighStand) {
+    // Asked before the search: a goal the lion cannot finish in is no goal for this shot.
+    const planner::HighStandCheck check =
+        planner::check_high_stand(input.piles, input.limits, planner::Troupe{}, input.goal);
+    if (!check.admits()) {
+      out.plan.status = planner::PlanStatus::kNoPath;
+      out.plan.algorithm = options.algorithm;
+      out.plan.reason =
+          "the goal " + planner::to_string(input.goal) +
+          " cannot finish in the high stand (lion.finish): " + planner::describe(check.violations);
+      return out;
+    }
+    out.high_stand = check.pose;
+  }
   planner::Planner planner(input.piles, input.limits, input.costs);
   out.plan = planner.plan(input.start, input.goal, options);
   if (out.plan.status == planner::PlanStatus::kFound) {

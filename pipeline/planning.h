@@ -5,8 +5,10 @@
 // performers can hold (planner/troupe.h), so its plan is the one animated.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
+#include "planner/high_stand.h"
 #include "planner/move.h"
 #include "planner/search.h"
 #include "shot/shot.h"
@@ -24,9 +26,12 @@ struct ShotPlan {
   planner::Plan plan;
   std::vector<planner::Move> moves;  // the plan's moves (empty unless found)
   GripMargin grip;
+  // The shot's lion.finish is the high stand: its pose after the goal (planner/high_stand.h).
+  std::optional<planner::HighStandPose> high_stand;
 };
 
-// Plans from the shot's start to its goal with its limits and costs. Throws
+// Plans from the shot's start to its goal with its limits and costs; where the shot finishes in
+// the high stand and its goal does not admit it, answers no_path naming the condition. Throws
 // std::invalid_argument for a planner input the shot reader could not judge (a field too big).
 ShotPlan plan_shot(const shot::PlannerInput& input, const planner::SearchOptions& options = {});
 

@@ -305,6 +305,23 @@ std::string plan_svg(const Piles& piles, const std::vector<Configuration>& confi
     s += "</g>\n";
   }
 
+  // The high stand: the head dancer's soles on the tail dancer's thighs
+  if (!options.high_stand.empty()) {
+    s += "<g class=\"high-stand\" fill=\"none\" stroke=\"" + std::string(kGoalColour) +
+         "\" stroke-width=\"2\">\n";
+    double top = std::numeric_limits<double>::infinity(), mid_x = 0.0;
+    for (const Vec2& p : options.high_stand) {
+      const double x = m.x(p.x), y = m.y(p.y), r = 6.0;
+      s += "<polygon points=\"" + num(x) + "," + num(y - r) + " " + num(x + r) + "," + num(y) +
+           " " + num(x) + "," + num(y + r) + " " + num(x - r) + "," + num(y) + "\"/>\n";
+      top = std::min(top, y - r);
+      mid_x += x / double(options.high_stand.size());
+    }
+    s += "<text x=\"" + num(mid_x) + "\" y=\"" + num(top - 4.0) +
+         "\" font-size=\"11\" text-anchor=\"middle\" stroke=\"none\" fill=\"" + kGoalColour +
+         "\">high stand</text>\n</g>\n";
+  }
+
   // Legend: height ramp, the four legs, start and goal
   const double lx = pad;
   double ly = m.oy + field_h + pad + 0.5 * legend_row;

@@ -14,6 +14,9 @@ struct SvgOptions {
   std::string title;  // drawn at the top when not empty
   double pixels_per_metre = 120.0;
   std::vector<PileIndex> raised{};  // piles drawn with a heavy outline (the layout's --tall poles)
+  // Where the head dancer's soles stand in the high stand after the goal (planner/high_stand.h),
+  // drawn as two diamonds labelled "high stand"; empty: none.
+  std::vector<Vec2> high_stand{};
 };
 
 // `configurations` may be empty (just the field) or a plan from start to goal.

@@ -66,6 +66,11 @@ std::string planner_input_json(const PlannerInput& input) {
   append_configuration(out, input.start);
   out += ",\n    \"goal\": ";
   append_configuration(out, input.goal);
+  if (input.finish != planner::Finish::kNone) {  // left out when none: older keys stay
+    out += ",\n    \"finish\": \"";
+    out += planner::finish_name(input.finish);
+    out += "\"";
+  }
 
   const planner::Limits& l = input.limits;
   const std::pair<const char*, double> limits[] = {

@@ -111,7 +111,13 @@ class Reader : public detail::FieldReader {
     if (lion && !attempt([&] { expect(*lion, Kind::kObject, "/lion"); })) lion = nullptr;
     const std::size_t before_limits = problem_count();
     if (lion) {
-      only(*lion, "/lion", {"start", "goal", "limits", "costs", "rhythm", "characters"});
+      only(*lion, "/lion", {"start", "goal", "limits", "costs", "rhythm", "characters", "finish"});
+      field(*lion, "/lion", "finish", [&](const JsonValue& v, const std::string& at) {
+        const std::string& name = string(v, at);
+        const std::optional<planner::Finish> finish = planner::finish_from_name(name);
+        if (!finish) fail(at, v.line, "expected \"none\" or \"high_stand\", got \"" + name + "\"");
+        input.finish = *finish;
+      });
       field(*lion, "/lion", "limits",
             [&](const JsonValue& v, const std::string& at) { input.limits = read_limits(v, at); });
       field(*lion, "/lion", "costs",

@@ -14,6 +14,7 @@
 
 #include "anim/rhythm.h"
 #include "planner/configuration.h"
+#include "planner/high_stand.h"
 #include "planner/limits.h"
 #include "planner/pile.h"
 
@@ -78,6 +79,8 @@ struct PlannerInput {
   planner::Configuration goal;
   planner::Limits limits = shot_limits();
   planner::CostWeights costs = shot_costs();
+  // lion.finish: how the plan ends; the high stand follows its goal (planner/high_stand.h).
+  planner::Finish finish = planner::Finish::kNone;
 };
 
 // A rigged glTF character the shot substitutes for a generated one (lion.characters).

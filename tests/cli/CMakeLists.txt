@@ -1,4 +1,4 @@
-liondance_test(cli_test SOURCES cli_test.cpp performers_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+liondance_test(cli_test SOURCES cli_test.cpp performers_cli_test.cpp high_stand_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test liondance)
 
 # liondance animate / assets (runs the binary; exports, reports, bad shot fields).
