@@ -27,6 +27,7 @@ add_library(liondance_render
   memory.cpp
   progress.cpp
   renderer.cpp
+  sky.cpp
   texture.cpp
 )
 add_library(liondance::render ALIAS liondance_render)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "render/bsdf.h"
 #include "render/limits.h"
@@ -50,6 +51,17 @@ void check_representable(const Environment& env) {
   if (env.type == Type::kSky)
     for (const RGB& c : {env.sky_zenith, env.sky_horizon, env.sky_ground, env.sky_glow})
       check(c.max_abs_component(), "a sky colour of");
+  if (env.type == Type::kPhysicalSky) {
+    if (!(env.sky_turbidity >= 1.7f && env.sky_turbidity <= 10))
+      throw std::invalid_argument("environment: sky_turbidity " +
+                                  std::to_string(env.sky_turbidity) +
+                                  " is outside the physical sky's [1.7, 10]");
+    for (const auto& row : env.sky_xyz_to_rgb)
+      for (float v : row)
+        if (!std::isfinite(v))
+          throw std::invalid_argument("environment: sky_xyz_to_rgb is not finite");
+    check(env.sky_ground.max_abs_component(), "a sky colour of");
+  }
   if (env.type == Type::kImage)
     for (float v : env.image_rgb)
       if (!(std::abs(double(v) * double(env.intensity)) <= kMaxRadiance)) check(v, "a texel of");
@@ -72,6 +84,12 @@ EnvironmentLight::EnvironmentLight(const Environment& environment, const Sun& su
     sun_direction_ = normalize(to_local_.vector(sun.direction));
     sun_glow_ = !env_.sky_glow.is_black();
   }
+  if (env_.type == Type::kPhysicalSky) {
+    const Vec3 towards = to_local_.vector(sun.direction);
+    if (!(length(towards) > 0) || !isfinite(towards))
+      throw std::invalid_argument("environment: the physical sky needs the sun's direction");
+    physical_sky_.emplace(towards, env_.sky_turbidity);
+  }
   active_ = true;
   if (env_.type == Type::kUniform) {
     uniform_ = true;
@@ -82,6 +100,8 @@ EnvironmentLight::EnvironmentLight(const Environment& environment, const Sun& su
 
   // Tabulate radiance * sin(theta) at texel centres; the image's own grid, or 256 x 128 for
   // the sky. Samples from this density are exact texels of the image.
+  // A Preetham sky peaks within a few degrees of the sun; 256 x 128 texels of 1.4 degrees
+  // catch it as well as the gradient sky's glow.
   table_width_ = env_.type == Type::kImage ? env_.image_width : 256;
   table_height_ = env_.type == Type::kImage ? env_.image_height : 128;
   std::vector<float> weights(size_t(table_width_) * size_t(table_height_));
@@ -122,6 +142,15 @@ RGB EnvironmentLight::local_radiance(Vec3 d) const {
         c += env_.sky_glow * std::exp(-(1 - cos_angle) / std::max(env_.sky_glow_width, 1e-5f));
       }
       return c * env_.intensity;
+    }
+    case Type::kPhysicalSky: {
+      if (d.y < 0) return env_.sky_ground * env_.intensity;
+      const Xyz xyz = physical_sky_->radiance(d);
+      const auto& m = env_.sky_xyz_to_rgb;
+      const auto row = [&](int r) {
+        return std::max(0.0f, m[r][0] * xyz.x + m[r][1] * xyz.y + m[r][2] * xyz.z);
+      };
+      return RGB(row(0), row(1), row(2)) * env_.intensity;
     }
     case Type::kImage: {
       // Nearest texel: the same piecewise-constant function the sampling table holds. A NaN

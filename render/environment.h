@@ -1,14 +1,17 @@
 #pragma once
-// What escaping rays see (uniform colour, gradient sky, HDR lat-long image) and how to sample
+// What escaping rays see (uniform colour, gradient sky, HDR lat-long image, Preetham's physical
+// sky) and how to sample
 // it: every non-uniform environment is tabulated on a lat-long grid weighted by sin(theta) into
 // a 2D piecewise-constant distribution. Radiance is always evaluated exactly; only the sampling
 // density comes from the table, so the estimate stays unbiased.
 
+#include <optional>
 #include <vector>
 
 #include "render/distribution.h"
 #include "render/math.h"
 #include "render/scene.h"
+#include "render/sky.h"
 
 namespace liondance::render {
 
@@ -34,6 +37,7 @@ class EnvironmentLight {
   const Environment& env_;
   Vec3 sun_direction_;  // in the environment's frame
   bool sun_glow_ = false;
+  std::optional<PreethamSky> physical_sky_;
   Mat4 to_local_;
   bool active_ = false;
   bool uniform_ = false;

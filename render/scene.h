@@ -128,7 +128,7 @@ struct Sun {
 // u = 0.5 + atan2(d.x, -d.z) / (2 pi), v = acos(d.y) / pi (v = 0 is straight up, u = 0.5 is -Z),
 // after the inverse of `rotation` is applied to d.
 struct Environment {
-  enum class Type { kNone, kUniform, kSky, kImage };
+  enum class Type { kNone, kUniform, kSky, kImage, kPhysicalSky };
   Type type = Type::kNone;
   RGB colour{0.0f};  // kUniform: the radiance
   float intensity = 1.0f;
@@ -142,6 +142,15 @@ struct Environment {
   float sky_exponent = 2.0f;
   RGB sky_glow{0.0f};
   float sky_glow_width = 0.02f;
+  // kPhysicalSky: Preetham et al.'s clear sky (render/sky.h) for the Sun's direction (used
+  // whether or not the sun itself is enabled) and `sky_turbidity` in [1.7, 10] (2 very clear, 3
+  // clear, 6 hazy): CIE XYZ with Y in kcd/m^2, converted to the working space's RGB by
+  // `sky_xyz_to_rgb` (row-major; the default is linear Rec.709 / sRGB primaries, D65) and scaled
+  // by `intensity`; below the horizon `sky_ground`.
+  float sky_turbidity = 3.0f;
+  float sky_xyz_to_rgb[3][3] = {{3.2404542f, -1.5371385f, -0.4985314f},
+                                {-0.9692660f, 1.8760108f, 0.0415560f},
+                                {0.0556434f, -0.2040259f, 1.0572252f}};
   // kImage: an HDR lat-long map, `image_width` x `image_height` RGB float pixels, row-major
   // from the top row (v = 0); importance-sampled.
   int image_width = 0;

@@ -3,7 +3,7 @@ liondance_test(render_test SOURCES library_versions_test.cpp
   render_gltf_cli_test.cpp
   # Light transport (docs/render.md)
   bsdf_test.cpp bsdf_tables_test.cpp camera_test.cpp curves_test.cpp distribution_test.cpp filter_test.cpp
-  hair_bsdf_test.cpp integrator_test.cpp
+  hair_bsdf_test.cpp integrator_test.cpp sky_test.cpp
   limits_test.cpp
   progress_test.cpp
   renderer_test.cpp sampler_test.cpp
