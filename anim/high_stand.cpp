@@ -26,9 +26,11 @@ constexpr double kJumpCrouch = 0.81;
 constexpr double kTuck = 0.22;         // feet drawn up mid-flight (x leg)
 constexpr double kTakeOffRise = 0.10;  // the pelvis above its keys as it leaves and lands
 constexpr double kPhaseReach = 0.08;   // the push's and absorption's most across (x H / 1.75)
-constexpr double kLandingBack = 0.10;  // the pelvis lands this far behind the feet (x H / 1.75)
 constexpr double kFlightLift = 0.04;   // feet over other plates by the clearance and this
 constexpr double kCrouchLean = 18.0 * kDegree;
+// The tail dancer's hips and trunk follow its partner's belt until this share of the flight
+// before the landing, then settle into the horse stance under it.
+constexpr double kTailLetGo = 0.25;
 // At least this many beats from the end of the last move to standing tall: the tail dancer
 // sinks while the head dancer crouches.
 constexpr double kMinBeats = 4.0;
@@ -211,9 +213,7 @@ void Performance::finish_in_high_stand() {
   path.pelvis_off = flat(from_mid);
   path.pelvis_off.z = std::min(path.sole_from[0].z, path.sole_from[1].z) + head.ankle_height() +
                       kTakeOffExtension * head.leg();
-  // Landing behind the feet along the jump (here: ahead of them, the jump goes back): its
-  // momentum carries it over them as it absorbs, never past them towards the tail dancer.
-  path.pelvis_land = flat(to_mid) + (kLandingBack * head.scale()) * heading(yaw);
+  path.pelvis_land = flat(to_mid);
   path.pelvis_land.z = std::min(path.sole_to[0].z, path.sole_to[1].z) + head.ankle_height() +
                        kLandingExtension * head.leg();
   path.tuck = kTuck * head.leg();
@@ -234,7 +234,9 @@ void Performance::finish_in_high_stand() {
   f.t_land = f.t_off + timing.airtime;
   f.t_absorbed = f.t_land + timing.absorb;
   f.t_end = f.t_begin + beats * beat;
-  shape_flight(f);
+  // From rest over the feet to the launch, and from the landing to rest over the feet.
+  f.pelvis_crouch = path.pelvis_off - (0.5 * timing.push) * f.launch_velocity();
+  f.pelvis_absorbed = path.pelvis_land + (0.5 * timing.absorb) * f.landing_velocity();
   hs->t_stood = f.t_end;
   hs->t_end = f.t_end + kStandBeats * beat;
   high_stand_seconds_ = hs->t_end - hs->t_begin;
@@ -254,8 +256,9 @@ DancerPoses Performance::evaluate_high_stand(double t) const {
   // The head dancer lets its stance's hip rules go as it crouches (it leaves its plates), the
   // tail dancer its grip rules while its partner flies towards it (its legs then carry it); the
   // hands go from the belt to the thighs as the head dancer rises; the lion head goes up.
-  const double head_rules = 1.0 - smooth5((t - hs.t_begin) / (f.t_off - hs.t_begin));
-  const double tail_rules = 1.0 - smooth5((t - f.t_off) / (f.t_land - f.t_off));
+  const double head_rules = 1.0 - smooth5((t - f.t_crouch) / (f.t_off - f.t_crouch));
+  const double tail_rules =
+      1.0 - smooth5((t - (f.t_land - kTailLetGo * f.airtime())) / (kTailLetGo * f.airtime()));
   const double to_thighs = smooth5((t - f.t_crouch) / (f.t_land - f.t_crouch));
   const double lift = smooth5((t - f.t_absorbed) / (f.t_end - f.t_absorbed));
   const bool on_thighs = t >= f.t_land;
@@ -286,6 +289,20 @@ DancerPoses Performance::evaluate_high_stand(double t) const {
   KeyPosture hk = mix(hs.from[kHeadDancer], hs.to[kHeadDancer],
                       smooth5((t - hs.t_begin) / (f.t_end - hs.t_begin)));
   hk.pelvis = flight_pelvis(f, hs.from[kHeadDancer].pelvis, hs.to[kHeadDancer].pelvis, t);
+  // The jump goes back fast: its windup (the push carries the hips back from the crouch) would
+  // first take the belt 0.2 m forward out of the tail dancer's hands, and its absorption as far
+  // back into its face. Both are taken out horizontally: the crouch goes straight down, the
+  // absorption too.
+  {
+    const Vec3 windup = (0.5 * (f.t_off - f.t_crouch)) * flat(f.launch_velocity());
+    const Vec3 carry = (0.5 * (f.t_absorbed - f.t_land)) * flat(f.landing_velocity());
+    const double s = flight_phase(f, t);
+    const double off =
+        t <= f.t_off ? smooth5((t - f.t_begin) / (f.t_crouch - f.t_begin)) : 1.0 - smooth5(s);
+    const double on = t <= f.t_land ? smooth5(s) * (t > f.t_off ? 1.0 : 0.0)
+                                    : 1.0 - smooth5((t - f.t_absorbed) / (f.t_end - f.t_absorbed));
+    hk.pelvis += off * windup - on * carry;
+  }
   const double lean = kCrouchLean * flight_crouch(f, t);
   hk.pelvis_pitch += 0.4 * lean;
   hk.chest_pitch += 0.6 * lean;

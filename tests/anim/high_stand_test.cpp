@@ -101,6 +101,28 @@ INSTANTIATE_TEST_SUITE_P(Stances, HighStandShot,
                          ::testing::Values(Case{"two_plates", false}, Case{"one_plate", true}),
                          [](const auto& p) { return std::string(p.param.name); });
 
+// scenes/high-stand.json: the default competition set, ten lion's jumps, then the high stand.
+TEST(HighStand, TheSceneEndsInItWithEveryBar) {
+  const shot::Shot shot = shot::load_shot(LIONDANCE_SOURCE_DIR "/scenes/high-stand.json");
+  ASSERT_EQ(shot.planner.finish, planner::Finish::kHighStand);
+  const shot::PlannerInput& in = shot.planner;
+  ASSERT_TRUE(planner::check_high_stand(in.piles, in.limits, planner::Troupe{}, in.goal).admits());
+  planner::Planner planner(in.piles, in.limits, in.costs);
+  const planner::Plan plan = planner.plan(in.start, in.goal);
+  ASSERT_EQ(plan.status, planner::PlanStatus::kFound) << plan.reason;
+  Performance perf(in.piles, plan.configurations, shot.animation.rhythm);
+  perf.finish_in_high_stand();
+  const QualityReport r = measure_quality(perf);
+  EXPECT_EQ(r.ik_failures, 0);
+  EXPECT_EQ(r.limit_violations, 0) << r.worst_limit_dof;
+  EXPECT_GE(r.min_body_distance_m, 0.0) << r.closest_parts;
+  EXPECT_EQ(r.grip_off_fraction, 0.0);
+  EXPECT_LE(r.max_grip_gap_mm, 20.0);
+  EXPECT_LE(r.thigh_penetration_mm, 1.0);
+  EXPECT_LE(r.thigh_gap_mm, 5.0);
+  EXPECT_LE(r.max_joint_jerk, QualityReport::kPopJerk);
+}
+
 TEST(HighStand, RefusedWhereTheLastConfigurationDoesNotAdmitIt) {
   Piles piles = rows(false);
   piles[0].y = 0.6;  // the tail dancer's feet 0.85 m apart: its head in the way
