@@ -6,6 +6,9 @@ add_library(liondance_render
   environment_map.cpp
   exr_output.cpp
   film_output.cpp
+  gltf_geometry.cpp
+  gltf_lights.cpp
+  gltf_materials.cpp
   gltf_scene.cpp
   oiio_texture.cpp
   output_file.cpp
