@@ -73,6 +73,9 @@ std::string table(const anim::QualityReport& q, const cast::ShotStretch& s) {
   row("max grip gap", fmt::format("{:.1f} mm", q.max_grip_gap_mm));
   row("hands off the waist (> 50 mm)",
       fmt::format("{:.1f} % of samples", 100.0 * q.grip_off_fraction));
+  if (q.thigh_samples > 0)
+    row("high stand: soles into / above thighs",
+        fmt::format("{:.2f} / {:.2f} mm", q.thigh_penetration_mm, q.thigh_gap_mm));
   row("max joint jerk", fmt::format("{:.1f} m/s^3", q.max_joint_jerk));
   row("dimensionless jerk (max / mean)",
       fmt::format("{:.0f} / {:.0f}", q.max_dimensionless_jerk, q.mean_dimensionless_jerk));
@@ -110,6 +113,10 @@ ordered_json report_json(const anim::QualityReport& q, const cast::ShotStretch& 
                   {"max_joint_jerk", num(q.max_joint_jerk)},
                   {"max_dimensionless_jerk", num(q.max_dimensionless_jerk)},
                   {"mean_dimensionless_jerk", num(q.mean_dimensionless_jerk)}};
+  if (q.thigh_samples > 0)
+    j["quality"]["high_stand"] = {{"samples", q.thigh_samples},
+                                  {"thigh_penetration_mm", num(q.thigh_penetration_mm)},
+                                  {"thigh_gap_mm", num(q.thigh_gap_mm)}};
   j["costume_stretch"] = {{"max_ratio", num(s.max_ratio)},     {"mean_ratio", num(s.mean_ratio)},
                           {"min_ratio", num(s.min_ratio)},     {"worst_frame", s.worst_frame},
                           {"worst_time_s", num(s.worst_time)}, {"edges", s.edges}};

@@ -112,6 +112,11 @@ TEST(CliHighStand, AnimateEndsInIt) {
   EXPECT_TRUE(contains(r.out, "\"ik_failures\": 0")) << r.out.substr(0, 400);
   EXPECT_TRUE(contains(r.out, "\"limit_violations\": 0")) << r.out.substr(0, 400);
   EXPECT_NE(report.dump(), plain.dump()) << "the high stand changes the performance";
+  const json& stand = report.at("quality").at("high_stand");
+  EXPECT_GT(stand.at("samples").get<int>(), 0);
+  EXPECT_LE(stand.at("thigh_penetration_mm").get<double>(), 1.0);
+  EXPECT_LE(stand.at("thigh_gap_mm").get<double>(), 5.0);
+  EXPECT_FALSE(plain.at("quality").contains("high_stand"));
 }
 
 }  // namespace
