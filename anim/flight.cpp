@@ -10,7 +10,6 @@ namespace liondance::anim {
 
 namespace {
 
-constexpr double kMinAirtime = 0.25;  // seconds: a hop is still a jump
 constexpr double kAirtimeStep = 0.01;
 constexpr double kMaxAirtime = 3.0;
 constexpr int kPathSamples = 48;
@@ -103,14 +102,10 @@ double flight_airtime(const FlightPath& path, const planner::Piles& piles,
     for (std::size_t p : near)
       if (!on_list(own_from, p) && !on_list(own_to, p)) corridor->push_back(planner::PileIndex(p));
   }
-  // From the plates' distance and height difference: a standing long jump leaves at about 45
-  // degrees (vertical speed = horizontal speed).
+  // From the plates' distance and height difference, as the planner flies it.
   const Vec3 chord =
       0.5 * (path.sole_to[0] + path.sole_to[1]) - 0.5 * (path.sole_from[0] + path.sole_from[1]);
-  const double distance = std::hypot(chord.x, chord.y), rise = chord.z;
-  double airtime =
-      std::max({kMinAirtime, std::sqrt(2.0 * std::max(distance - rise, 0.0) / kGravity),
-                1.2 * std::sqrt(2.0 * std::max(rise, 0.0) / kGravity)});
+  double airtime = planner::jump_airtime(std::hypot(chord.x, chord.y), chord.z);
   auto clear = [&](double t_air) {
     for (int i = 1; i < kPathSamples; ++i) {
       const double dt = t_air * i / kPathSamples;

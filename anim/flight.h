@@ -9,11 +9,12 @@
 
 #include "anim/math.h"
 #include "planner/configuration.h"
+#include "planner/flight.h"
 #include "planner/pile.h"
 
 namespace liondance::anim {
 
-inline constexpr double kGravity = 9.81;  // m/s^2
+inline constexpr double kGravity = planner::kGravity;
 
 // What a flight's shape is built from: where the soles leave and land, where the pelvis is at
 // take-off and landing, and the piles whose plates the feet must clear.
@@ -54,8 +55,8 @@ struct Flight {
   Vec3 landing_velocity() const;  // and at landing
 };
 
-// The airtime of a standing long jump from the take-off plates to the landing plates (a
-// 45-degree launch: sqrt(2 (distance - rise) / g) for the soles' midpoints), or the least longer
+// The airtime of a standing long jump from the take-off plates to the landing plates
+// (planner::jump_airtime of the soles' midpoints: the planner's flight), or the least longer
 // one at which the parabola under gravity through the path's take-off and landing pelvis
 // carries the feet over every plate under the path (own plates: not into them; any other: by
 // the path's clearance). `corridor` gets the other piles under the path.

@@ -5,7 +5,7 @@
 // flights; the animator's flights (anim/flight.h) take their airtime and their lag from here.
 // docs/planner.md, "The lion's jump in the air".
 
-#include <array>
+#include <vector>
 
 #include "planner/configuration.h"
 #include "planner/pile.h"
@@ -39,9 +39,11 @@ LionFlight lion_flight(const Piles& piles, const Configuration& from, const Conf
                        double lag);
 
 // The moments the planner checks the flight at, in airtimes from the head dancer's take-off:
-// evenly over the span, mid-flight among them, and where the relative motion changes (the tail
-// dancer leaves, the head dancer lands).
+// mid-flight; with a lag also evenly over the span and where the relative motion bends (the
+// tail dancer leaves, the head dancer lands). Without one the dancers' relative motion is a
+// straight line (the same parabola under both) and mid-flight is the paper-like check
+// (docs/planner.md says what it misses).
 inline constexpr int kFlightSamples = 7;  // odd: the middle one is mid-flight
-std::array<double, kFlightSamples + 2> flight_moments(const LionFlight& flight);
+std::vector<double> flight_moments(const LionFlight& flight);
 
 }  // namespace liondance::planner

@@ -150,7 +150,7 @@ bool flight_moment(const Stance& s, const Limits& limits, const std::string& whe
 }
 
 std::string moment_name(const LionFlight& f, double s) {
-  if (s == 1.0) return "as the head dancer lands";
+  if (s == 1.0 && f.lag > 0.0) return "as the head dancer lands";
   if (s == f.lag && f.lag > 0.0) return "as the tail dancer leaves";
   if (s == 0.5 * f.span()) return "at mid-flight";
   return format_text("%.2f s into the flight", s * f.airtime);

@@ -48,6 +48,10 @@ TEST(Flight, BothDancersFlyTheLongerAirtimeTheTailDancerBehind) {
     leaves |= s == 0.2, lands |= s == 1.0, middle |= s == 0.6;
   }
   EXPECT_TRUE(leaves && lands && middle);
+  // Without a lag, mid-flight alone.
+  const std::vector<double> together = lp::flight_moments(lp::lion_flight(piles, from, to, 0.0));
+  ASSERT_EQ(together.size(), 1u);
+  EXPECT_EQ(together[0], 0.5);
 }
 
 TEST(Flight, ALaggingTailDancerSeesTheHeadDancerHigh) {

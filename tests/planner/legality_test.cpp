@@ -366,13 +366,14 @@ TEST(Legality, LionJumpFlightKeepsTheTailBehindAndTheGrip) {
   EXPECT_EQ(swap.front().condition, lp::Condition::kTailBehind);
   EXPECT_NE(swap.front().detail.find("mid-flight"), std::string::npos);
 
-  // The tail dancer leaving only as the head dancer lands: the head dancer is out of reach
-  // long before, on its parabola, and the report names the first moment that fails.
+  // The tail dancer leaving only as the head dancer lands: the middle of the span, reported
+  // first, is that moment.
   limits.lion_jump_lag = 1.0;
   EXPECT_FALSE(lp::flight_is_legal(piles, limits, q, ahead));
   const std::string text = lp::describe(lp::check_transition(piles, limits, q, ahead));
-  EXPECT_NE(text.find("s into the flight"), std::string::npos) << text;
+  EXPECT_NE(text.find("as the head dancer lands"), std::string::npos) << text;
   EXPECT_NE(text.find("L7"), std::string::npos) << text;
+  EXPECT_NE(text.find("L5"), std::string::npos) << text;
   // A short lag keeps the dancers within the grip of each other here; a long one does not.
   limits.lion_jump_lag = 0.05;
   EXPECT_TRUE(lp::flight_is_legal(piles, limits, q, ahead));

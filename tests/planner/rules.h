@@ -116,9 +116,12 @@ inline bool flight_ok(const std::vector<P>& p, const lp::Limits& l, const Q& a, 
     const double dz = 0.5 * (p[b[2 * d]].z + p[b[2 * d + 1]].z - p[a[2 * d]].z - p[a[2 * d + 1]].z);
     airtime = std::max(airtime, lp::jump_airtime(std::hypot(dx, dy), dz));
   }
-  std::vector<double> moments{lag, 1.0};
-  for (int i = 1; i <= lp::kFlightSamples; ++i)
-    moments.push_back((1.0 + lag) * i / (lp::kFlightSamples + 1));
+  std::vector<double> moments{0.5 * (1.0 + lag)};
+  if (lag > 0.0) {
+    moments.insert(moments.end(), {lag, 1.0});
+    for (int i = 1; i <= lp::kFlightSamples; ++i)
+      moments.push_back((1.0 + lag) * i / (lp::kFlightSamples + 1));
+  }
   for (double t : moments) {
     std::array<std::array<double, 3>, 4> f;
     for (int k = 0; k < 4; ++k) {
