@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -175,6 +176,39 @@ TEST(CurvesRender, WhiteStrandInAFurnaceReturnsTheEnvironment) {
     EXPECT_NEAR(sum / n, 1.0, 0.01)
         << (basis == lr::Curves::Basis::kFlatBSpline ? "flat" : "round");
     EXPECT_EQ(r.stats.curves, 1u);
+  }
+}
+
+TEST(CurvesRender, TheRHighlightSitsWhereTheTubeMirrorsTheSun) {
+  // Dark hair (only R survives), no cuticle tilt: the sun 60 degrees above the view direction
+  // glints where the tube's normal bisects the two, r sin 30 = 0.125 m above the axis (on a
+  // ribbon, where h says the tube would be). With h of the wrong sign the glint would sit as
+  // far below it.
+  for (const auto basis : {lr::Curves::Basis::kRoundBSpline, lr::Curves::Basis::kFlatBSpline}) {
+    lr::Scene scene = strand_furnace(basis);
+    scene.environment.type = lr::Environment::Type::kNone;
+    lr::Material::Hair& h = scene.materials[0].hair;
+    h.melanin = 8;
+    h.longitudinal_roughness = 0.15f;
+    h.azimuthal_roughness = 0.2f;
+    h.cuticle_tilt_degrees = 0;
+    scene.sun.enabled = true;
+    scene.sun.direction = {0, std::sin(lr::kPi / 3), std::cos(lr::kPi / 3)};
+    scene.sun.irradiance = lr::RGB(1.0f);
+    lr::RenderSettings s = lr::testing::tiny_settings(16, 12, 64);
+    s.max_bounces = 1;
+    const lr::RenderResult r = lr::render(scene, s);
+    const lr::FilmLayer& beauty = r.film.layer("beauty");
+    std::vector<double> rows(12, 0);
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 16; ++x)
+        rows[size_t(y)] += beauty.at(16, x, y)[1];
+    // 0.262 m over 6 rows: 0.125 m up is row 3 (rows from the top).
+    const int brightest = int(std::max_element(rows.begin(), rows.end()) - rows.begin());
+    const char* what = basis == lr::Curves::Basis::kFlatBSpline ? "flat" : "round";
+    EXPECT_GE(brightest, 2) << what;
+    EXPECT_LE(brightest, 4) << what;
+    EXPECT_GT(rows[3], 3 * rows[8]) << what;
   }
 }
 
