@@ -133,6 +133,8 @@ CurvePointAt evaluate_curve(const CurvesData& curves, uint32_t segment, float u,
     out.tangent += c[k].p * dw[k];
     out.radius += c[k].r * w[k];
   }
+  // A root or tip pinned by repeated points has a zero derivative there: use the chord
+  if (!(dot(out.tangent, out.tangent) > 1e-20f)) out.tangent = c[3].p - c[0].p;
   return out;
 }
 

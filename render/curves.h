@@ -34,7 +34,7 @@ CurvesData prepare_curves(const Curves& curves);
 
 struct CurvePointAt {
   Vec3 position;  // on the centre line
-  Vec3 tangent;   // d position / du, not normalised
+  Vec3 tangent;   // d position / du, not normalised (the chord where that vanishes)
   float radius = 0;
 };
 

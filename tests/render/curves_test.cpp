@@ -112,6 +112,14 @@ TEST(Curves, CentreLineInterpolatesBezierEndsAndFollowsStraightBSplines) {
   EXPECT_NEAR(fd.x, t.x, 1e-2f);
   EXPECT_NEAR(fd.y, t.y, 1e-2f);
 
+  // A B-spline pinned to its root by three copies starts exactly there, along the strand.
+  lr::Curves pinned = straight_strand({0, 0, 0}, {0, 3, 0}, 4, 0.1f);
+  pinned.control_points[0] = {
+      {{0, 0, 0}, 0.1f}, {{0, 0, 0}, 0.1f}, {{0, 0, 0}, 0.1f}, {{0, 3, 0}, 0.1f}};
+  const lr::CurvePointAt root = lr::evaluate_curve(lr::prepare_curves(pinned), 0, 0, 0);
+  EXPECT_NEAR(lr::length(root.position), 0, 1e-6f);
+  EXPECT_GT(lr::normalize(root.tangent).y, 0.99f);
+
   // Evenly spaced collinear B-spline points: the curve moves uniformly along them.
   const lr::CurvesData b = lr::prepare_curves(straight_strand({0, 0, 0}, {5, 0, 0}, 6, 0.1f));
   EXPECT_NEAR(lr::evaluate_curve(b, 1, 0.5f, 0).position.x, 2.5f, 1e-5f);
