@@ -79,7 +79,7 @@ struct HighStandModel {
   static constexpr double kGripShare = 0.75;     // the grip this share up the head dancer's thigh
   static constexpr double kMinHold = 0.5;        // nearer, the elbow folds past the animator's 0.38
   static constexpr double kStagger = 0.35;       // feet side by side: stagger <= this x spread
-  static constexpr double kLevel = 0.06;         // m: the two tail plates' height gap at most
+  static constexpr double kLevel = 0.10;         // m: the two tail plates' height gap at most
 };
 
 // Whether q admits the high stand, and its key numbers.

@@ -75,12 +75,12 @@ TEST(HighStand, H1StaggeredOrUnevenTailFeetAreNoHorseStance) {
   EXPECT_NE(lp::describe(staggered.check().violations).find("side by side"), std::string::npos);
 
   Stand uneven;
-  uneven.piles[2].height = 1.4;
+  uneven.piles[2].height = 1.35;
   EXPECT_EQ(uneven.failing(), std::set<C>{C::kHorseStance});
-  EXPECT_NE(lp::describe(uneven.check().violations).find("0.10 m apart in height"),
+  EXPECT_NE(lp::describe(uneven.check().violations).find("0.15 m apart in height"),
             std::string::npos)
       << lp::describe(uneven.check().violations);
-  uneven.piles[2].height = 1.45;  // within kLevel
+  uneven.piles[2].height = 1.42;  // within kLevel
   EXPECT_TRUE(uneven.check().admits()) << lp::describe(uneven.check().violations);
 }
 
