@@ -220,6 +220,32 @@ TEST(CurvesRender, TheRHighlightSitsWhereTheTubeMirrorsTheSun) {
   }
 }
 
+TEST(CurvesRender, LightSamplingAndHairSamplingAloneConvergeToTheSame) {
+  // Next-event estimation with MIS at fibres against the hair BSDF's sampling alone, under an
+  // area light and a sky: the same mean within four standard errors.
+  lr::Scene scene = strand_furnace(lr::Curves::Basis::kRoundBSpline);
+  lr::Material::Hair& h = scene.materials[0].hair;
+  h.melanin = 0.5f;
+  h.dye = {0.8f, 0.6f, 0.4f};
+  scene.materials.push_back(lr::testing::emitter("light", 2));
+  scene.meshes = {lr::testing::quad({-2, 1.5f, 2}, {4, 0, 0}, {0, 0, -4}, "light")};
+  scene.environment.colour = lr::RGB(0.2f);
+  lr::RenderSettings s = lr::testing::tiny_settings(8, 6, 512);
+  s.max_bounces = 4;
+  const lr::RenderResult nee = lr::render(scene, s);
+  s.next_event_estimation = false;
+  s.spp = 4096;
+  const lr::RenderResult bsdf = lr::render(scene, s);
+  for (int c = 0; c < 3; ++c) {
+    const double a = lr::testing::layer_mean(nee.film, "beauty", c);
+    const double b = lr::testing::layer_mean(bsdf.film, "beauty", c);
+    const double se = std::hypot(lr::testing::beauty_standard_error(nee.film, c),
+                                 lr::testing::beauty_standard_error(bsdf.film, c));
+    EXPECT_GT(a, 0.05);
+    EXPECT_NEAR(a, b, 4 * se) << "channel " << c << ", standard error " << se;
+  }
+}
+
 TEST(CurvesRender, StrandsCastShadows) {
   lr::Scene scene;
   scene.materials = {white_hair(), lr::testing::lambert("floor", 0.5f)};
