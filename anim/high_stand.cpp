@@ -253,9 +253,10 @@ DancerPoses Performance::evaluate_high_stand(double t) const {
   const Skeleton& tail = skeletons_[kTailDancer];
   DancerPoses out;
   const double beats = t / rhythm_.seconds_per_beat();
-  // The head dancer lets its stance's hip rules go as it crouches (it leaves its plates), the
-  // tail dancer its grip rules while its partner flies towards it (its legs then carry it); the
-  // hands go from the belt to the thighs as the head dancer rises; the lion head goes up.
+  // The head dancer lets its stance's hip rules go over the push (it leaves its plates), the
+  // tail dancer its grip rules over the flight's last kTailLetGo (its legs then carry its
+  // partner); the hands go from the belt to the thighs as the head dancer pushes off and comes
+  // up to them; the lion head goes up as it rises.
   const double head_rules = 1.0 - smooth5((t - f.t_crouch) / (f.t_off - f.t_crouch));
   const double tail_rules =
       1.0 - smooth5((t - (f.t_land - kTailLetGo * f.airtime())) / (kTailLetGo * f.airtime()));

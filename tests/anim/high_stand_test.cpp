@@ -84,6 +84,9 @@ TEST_P(HighStandShot, MeetsTheBarsWithTheSolesOnTheThighs) {
   std::printf("head dancer's pelvis %.3f m above the tail dancer's (leg %.3f, thigh %.3f)\n", rise,
               s.leg(), s.thigh());
   EXPECT_NEAR(rise, s.leg() + s.ankle_height(), 0.15);
+  const double plates = 0.5 * (piles[goal[2]].height + piles[goal[3]].height);
+  EXPECT_NEAR(end.pose[kHeadDancer].root.z - plates, check.pose.head_hip_height, 0.05)
+      << "the planner's model of the pose";
   EXPECT_GT(end.anchors.lion_head.translation.z, end.pose[kHeadDancer].root.z + 0.9);
   // The soles where the planner's model put them, within a few centimetres.
   for (int side = 0; side < 2; ++side) {
