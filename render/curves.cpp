@@ -5,6 +5,10 @@
 
 namespace liondance::render {
 
+namespace {
+constexpr float kMaxColour = 1.001f;
+}  // namespace
+
 int basis_order(Curves::Basis basis) {
   return basis == Curves::Basis::kRoundLinear || basis == Curves::Basis::kFlatLinear ? 2 : 4;
 }
@@ -27,8 +31,9 @@ CurvesData prepare_curves(const Curves& curves) {
          std::to_string(curves.points_per_strand.size()) + " strands");
   for (size_t i = 0; i < curves.colours.size(); ++i) {
     const RGB& c = curves.colours[i];
-    if (!c.is_finite() || c.r <= 0 || c.g <= 0 || c.b <= 0 || c.max_component() > 1)
-      fail("strand " + std::to_string(i) + ": colour outside (0, 1]");
+    // A little slack above 1: colours converted into a working space round
+    if (!c.is_finite() || c.r < 0 || c.g < 0 || c.b < 0 || c.max_component() > kMaxColour)
+      fail("strand " + std::to_string(i) + ": colour outside [0, 1]");
   }
 
   CurvesData data;

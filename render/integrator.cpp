@@ -32,9 +32,9 @@ void check_material(const Material& m) {
       h.azimuthal_roughness > 1)
     fail("hair roughnesses must be in [0, 1]");
   if (h.ior < 1) fail("hair ior must be >= 1");
-  if (!h.dye.is_finite() || h.dye.r <= 0 || h.dye.g <= 0 || h.dye.b <= 0 ||
-      h.dye.max_component() > 1)
-    fail("hair dye must be in (0, 1]");
+  if (!h.dye.is_finite() || h.dye.r < 0 || h.dye.g < 0 || h.dye.b < 0 ||
+      h.dye.max_component() > 1.001f)
+    fail("hair dye must be in [0, 1]");
   const double emitted = double(m.emission.max_abs_component()) * std::abs(m.emissive_strength);
   if (!(emitted <= kMaxRadiance)) {
     char text[160];

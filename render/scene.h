@@ -46,7 +46,7 @@ struct Material {
   struct Hair {
     float melanin = 1.3f;      // eumelanin concentration: 0 white, ~1.3 brown, ~8 black
     float pheomelanin = 0.0f;  // pheomelanin concentration (red, blond hair)
-    RGB dye{1.0f};             // colour in (0, 1]; Curves::colours replaces it per strand
+    RGB dye{1.0f};  // colour in [0, 1] (0: as dark as the mapping goes); Curves::colours per strand
     float longitudinal_roughness = 0.3f;  // beta_m in [0, 1]
     float azimuthal_roughness = 0.3f;     // beta_n in [0, 1]
     float cuticle_tilt_degrees = 2.0f;    // alpha: scales tilt the lobes (R up, TT and TRT down)
@@ -96,7 +96,7 @@ struct Curves {
   Basis basis = Basis::kRoundBSpline;
   std::vector<std::vector<CurvePoint>> control_points;  // [time step][point], all strands
   std::vector<uint32_t> points_per_strand;              // one entry per strand
-  // Empty, or one colour per strand in (0, 1]: replaces Material::hair.dye for that strand.
+  // Empty, or one colour per strand in [0, 1]: replaces Material::hair.dye for that strand.
   std::vector<RGB> colours;
   Mat4 transform;  // object to world
 };

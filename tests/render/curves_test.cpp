@@ -84,6 +84,10 @@ TEST(Curves, BadShapesNameTheCurvesAndTheStrand) {
   c.points_per_strand = {6};
   c.colours = {lr::RGB(0.5f), lr::RGB(0.5f)};
   EXPECT_NE(error_of(c).find("colours has 2 entries for 1 strands"), std::string::npos);
+  c.colours = {lr::RGB(1.5f, 0.5f, 0.5f)};
+  EXPECT_NE(error_of(c).find("strand 0: colour outside [0, 1]"), std::string::npos);
+  c.colours = {lr::RGB(0.0f)};
+  EXPECT_EQ(error_of(c), "") << "black is as dark as hair gets";
   c.colours.clear();
   c.control_points.push_back(c.control_points[0]);
   c.control_points[1].pop_back();
