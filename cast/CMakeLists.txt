@@ -7,6 +7,7 @@ add_library(liondance_cast
   cast.cpp
   character.cpp
   character_asset.cpp
+  costume_pattern.cpp
   costume_stretch.cpp
   gltf_builder.cpp
   gltf_io.cpp
@@ -15,6 +16,7 @@ add_library(liondance_cast
   lion_head.cpp
   lion_rig.cpp
   mesh_builder.cpp
+  png_writer.cpp
   shot_export.cpp
   skinning.cpp
 )

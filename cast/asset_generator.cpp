@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cast/costume_pattern.h"
 #include "cast/lion_head.h"
 #include "cast/mesh_builder.h"
 
@@ -74,7 +75,12 @@ void add_joint(CharacterAsset& asset, const std::string& name, int parent,
 
 int add_material(CharacterAsset& asset, const std::string& name, std::array<float, 4> colour,
                  float roughness, float metallic = 0.0f) {
-  asset.materials.push_back({name, colour, metallic, roughness});
+  Material m;
+  m.name = name;
+  m.base_color = colour;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  asset.materials.push_back(m);
   return static_cast<int>(asset.materials.size()) - 1;
 }
 
@@ -249,12 +255,18 @@ CharacterAsset generate_lion_costume(const LionRig& bind) {
   for (std::size_t i = 0; i < std::size(targets); ++i)
     add_joint(asset, rig_target_name(targets[i]), parents[i], world, world[i]);
 
-  const int fur = add_material(asset, "lion_fur", {0.80f, 0.10f, 0.06f, 1.0f}, 0.85f);
-  const int cloth = add_material(asset, "lion_cloth", {0.85f, 0.55f, 0.08f, 1.0f}, 0.9f);
-
+  const CostumeScheme& scheme = default_costume_scheme();
+  const int fur = add_material(asset, "lion_fur",
+                               {scheme.head[0], scheme.head[1], scheme.head[2], 1.0f}, 0.85f);
   // The head (lion_head.h), modelled at its bind place.
   const Transform& head = bind.anchors[kAnchorLionHead];
   add_lion_head(asset, head, {kJLionHead, 6, 7, 8, 9, 10, 11}, fur);
+  // The cloth: its scheme's pattern as a texture (the factor white), with a satin sheen.
+  const int cloth = add_material(asset, "lion_cloth", {1.0f, 1.0f, 1.0f, 1.0f}, 0.9f);
+  asset.materials[cloth].base_color_texture =
+      std::make_shared<const TextureImage>(cloth_texture(scheme));
+  asset.materials[cloth].sheen_color = {0.6f, 0.5f, 0.3f};
+  asset.materials[cloth].sheen_roughness = 0.4f;
 
   // The body cloth: a sheet draped along a spine curve from the head's back rim, over the
   // head dancer's back and the tail dancer, to the tail end. u runs along, v across.

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -28,9 +29,14 @@ using detail::kMaxAssetMetres;
 using detail::number_text;
 using detail::pointer_child;
 
-bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                  const unsigned char*, int, void*) {
-  return true;  // the animator uses no textures: they are neither decoded nor checked
+// Images are decoded where they can be (a material's base colour texture is kept); one that
+// cannot is left empty rather than failing the asset (its material keeps its factors).
+bool decode_image(tinygltf::Image* image, const int index, std::string*, std::string*, int width,
+                  int height, const unsigned char* bytes, int size, void* user) {
+  std::string err, warn;
+  if (!tinygltf::LoadImageData(image, index, &err, &warn, width, height, bytes, size, user))
+    image->image.clear();
+  return true;
 }
 
 // The checked model of a .glb (`binary`) or .gltf text; `base_dir` resolves external files.
@@ -53,7 +59,7 @@ tinygltf::Model load(const std::string& bytes, const std::string& name, bool bin
   detail::check_asset_json(text, name);
 
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(ignore_image, nullptr);
+  loader.SetImageLoader(decode_image, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   const bool ok =
@@ -263,6 +269,27 @@ class CharacterReader {
     }
   }
 
+  // A decoded 8-bit RGB or RGBA texture as RGB; null for none or one that did not decode.
+  std::shared_ptr<const TextureImage> base_color_texture(int texture) const {
+    if (texture < 0 || std::size_t(texture) >= model_.textures.size()) return nullptr;
+    const int source = model_.textures[std::size_t(texture)].source;
+    if (source < 0 || std::size_t(source) >= model_.images.size()) return nullptr;
+    const tinygltf::Image& img = model_.images[std::size_t(source)];
+    const int c = img.component;
+    if (img.bits != 8 || (c != 3 && c != 4) || img.width <= 0 || img.height <= 0 ||
+        img.image.size() != std::size_t(c) * img.width * img.height)
+      return nullptr;
+    auto out = std::make_shared<TextureImage>();
+    out->name = img.name;
+    out->width = img.width;
+    out->height = img.height;
+    out->rgb.reserve(std::size_t(3) * img.width * img.height);
+    for (std::size_t p = 0; p < img.image.size(); p += std::size_t(c))
+      out->rgb.insert(out->rgb.end(), img.image.begin() + std::ptrdiff_t(p),
+                      img.image.begin() + std::ptrdiff_t(p) + 3);
+    return out;
+  }
+
   int material_index(int gltf_material, CharacterAsset& asset) {
     auto it = material_of_.find(gltf_material);
     if (it != material_of_.end()) return it->second;
@@ -274,6 +301,17 @@ class CharacterReader {
       if (c.size() == 4) mat.base_color = {float(c[0]), float(c[1]), float(c[2]), float(c[3])};
       mat.metallic = float(g.pbrMetallicRoughness.metallicFactor);
       mat.roughness = float(g.pbrMetallicRoughness.roughnessFactor);
+      mat.base_color_texture = base_color_texture(g.pbrMetallicRoughness.baseColorTexture.index);
+      if (auto ext = g.extensions.find("KHR_materials_sheen"); ext != g.extensions.end()) {
+        const tinygltf::Value& sheen = ext->second;
+        const tinygltf::Value& colour = sheen.Get("sheenColorFactor");
+        if (colour.IsArray() && colour.ArrayLen() == 3)
+          for (int i = 0; i < 3; ++i)
+            if (colour.Get(i).IsNumber())
+              mat.sheen_color[i] = float(colour.Get(i).GetNumberAsDouble());
+        const tinygltf::Value& r = sheen.Get("sheenRoughnessFactor");
+        if (r.IsNumber()) mat.sheen_roughness = float(r.GetNumberAsDouble());
+      }
     } else {
       mat.name = "default";
     }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,23 @@ Mat4f multiply(const Mat4f& a, const Mat4f& b);  // a * b
 Mat4f inverse_affine(const Mat4f& m);            // m must be affine (last row 0 0 0 1)
 Mat4f translation4f(float x, float y, float z);
 
+// An 8-bit RGB image, sRGB-encoded, row-major from the top row (glTF's v = 0), u to the right.
+struct TextureImage {
+  std::string name;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  // 3 bytes a pixel
+};
+
 struct Material {
   std::string name;
   std::array<float, 4> base_color{0.8f, 0.8f, 0.8f, 1.0f};  // linear RGBA
   float metallic = 0.0f;
   float roughness = 0.8f;
+  // Multiplies base_color (glTF's baseColorTexture, on TEXCOORD_0); null: none.
+  std::shared_ptr<const TextureImage> base_color_texture = nullptr;
+  // KHR_materials_sheen: the cloth's sheen (linear RGB; black: none) and its roughness.
+  std::array<float, 3> sheen_color{0.0f, 0.0f, 0.0f};
+  float sheen_roughness = 0.0f;
 };
 
 // A joint of the character's skin. `parent` indexes joints (-1 for a root); `rest_local` is

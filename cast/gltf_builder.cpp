@@ -1,5 +1,7 @@
 #include "cast/gltf_builder.h"
 
+#include "cast/png_writer.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -169,6 +171,46 @@ int GltfBuilder::add_material(const Material& m) {
   out.pbrMetallicRoughness.metallicFactor = m.metallic;
   out.pbrMetallicRoughness.roughnessFactor = m.roughness;
   out.doubleSided = true;  // the costume cloth is seen from inside too
+  if (const TextureImage* image = m.base_color_texture.get()) {
+    int texture = -1;
+    for (const auto& [written, index] : textures_)
+      if (written == image) texture = index;
+    if (texture < 0) {
+      const std::string png = png_bytes(*image);
+      tinygltf::Image img;
+      img.name = image->name;
+      img.mimeType = "image/png";
+      img.bufferView = add_view(png.data(), png.size(), 0);
+      model_.images.push_back(img);
+      if (model_.samplers.empty()) {
+        tinygltf::Sampler sampler;
+        sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+        sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+        sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_REPEAT;
+        model_.samplers.push_back(sampler);
+      }
+      tinygltf::Texture tex;
+      tex.name = image->name;
+      tex.source = static_cast<int>(model_.images.size()) - 1;
+      tex.sampler = 0;
+      model_.textures.push_back(tex);
+      texture = static_cast<int>(model_.textures.size()) - 1;
+      textures_.emplace_back(image, texture);
+    }
+    out.pbrMetallicRoughness.baseColorTexture.index = texture;
+    out.pbrMetallicRoughness.baseColorTexture.texCoord = 0;
+  }
+  if (m.sheen_color != std::array<float, 3>{0.0f, 0.0f, 0.0f}) {
+    tinygltf::Value::Object sheen;
+    sheen["sheenColorFactor"] = tinygltf::Value(tinygltf::Value::Array{
+        tinygltf::Value(double(m.sheen_color[0])), tinygltf::Value(double(m.sheen_color[1])),
+        tinygltf::Value(double(m.sheen_color[2]))});
+    sheen["sheenRoughnessFactor"] = tinygltf::Value(double(m.sheen_roughness));
+    out.extensions["KHR_materials_sheen"] = tinygltf::Value(sheen);
+    auto& used = model_.extensionsUsed;
+    if (std::find(used.begin(), used.end(), "KHR_materials_sheen") == used.end())
+      used.push_back("KHR_materials_sheen");
+  }
   model_.materials.push_back(out);
   return static_cast<int>(model_.materials.size()) - 1;
 }

@@ -51,6 +51,8 @@ class GltfBuilder {
   int add_indices(const std::vector<std::uint32_t>& data);
   int add_joints(const std::vector<std::uint16_t>& data);
   int add_matrices(const std::vector<Mat4f>& data);
+  // A material; its texture (an embedded PNG, repeat-wrapped) is written once however many
+  // materials share it, and its sheen as KHR_materials_sheen.
   int add_material(const Material& m);
 
   // The whole model as .glb bytes (deterministic: same model, same bytes). Throws
@@ -65,6 +67,7 @@ class GltfBuilder {
   int add_accessor(int view, int component_type, int type, std::size_t count);
 
   tinygltf::Model model_;
+  std::vector<std::pair<const TextureImage*, int>> textures_;  // written so far: glTF texture
 };
 
 // One component of an accessor element at `c`, as a number: normalised integers are scaled to

@@ -83,7 +83,12 @@ void append(SkinPrimitive& into, const SkinPrimitive& part) {
 
 int add_material(CharacterAsset& asset, const char* name, std::array<float, 4> colour,
                  float roughness, float metallic = 0.0f) {
-  asset.materials.push_back({name, colour, metallic, roughness});
+  Material m;
+  m.name = name;
+  m.base_color = colour;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  asset.materials.push_back(m);
   return static_cast<int>(asset.materials.size()) - 1;
 }
 
@@ -167,15 +172,16 @@ HeadActing default_head_acting(const Performance& performance, double t) {
 }
 
 void add_lion_head(CharacterAsset& asset, const Transform& head, const HeadJoints& j, int fur) {
-  const int eye = add_material(asset, "lion_eye", {0.92f, 0.92f, 0.88f, 1.0f}, 0.3f);
-  const int pupil = add_material(asset, "lion_pupil", {0.02f, 0.02f, 0.02f, 1.0f}, 0.2f);
+  // In the order the primitives first use them (as a reader of the file meets them).
   const int mouth = add_material(asset, "lion_mouth", {0.35f, 0.02f, 0.04f, 1.0f}, 0.6f);
   const int tongue = add_material(asset, "lion_tongue", {0.70f, 0.16f, 0.20f, 1.0f}, 0.45f);
   const int teeth = add_material(asset, "lion_teeth", {0.90f, 0.88f, 0.80f, 1.0f}, 0.35f);
   const int nose = add_material(asset, "lion_nose", {0.85f, 0.35f, 0.28f, 1.0f}, 0.5f);
-  const int horn = add_material(asset, "lion_horn", {0.85f, 0.65f, 0.15f, 1.0f}, 0.35f, 0.6f);
+  const int eye = add_material(asset, "lion_eye", {0.92f, 0.92f, 0.88f, 1.0f}, 0.3f);
+  const int pupil = add_material(asset, "lion_pupil", {0.02f, 0.02f, 0.02f, 1.0f}, 0.2f);
   const int trim = add_material(asset, "lion_trim", {0.90f, 0.68f, 0.18f, 1.0f}, 0.45f, 0.3f);
   const int brow = add_material(asset, "lion_brow", {0.90f, 0.88f, 0.80f, 1.0f}, 0.9f);
+  const int horn = add_material(asset, "lion_horn", {0.85f, 0.65f, 0.15f, 1.0f}, 0.35f, 0.6f);
   // A round mirror to scare spirits: a near-perfect reflector.
   const int mirror = add_material(asset, "lion_mirror", {0.95f, 0.95f, 0.95f, 1.0f}, 0.04f, 1.0f);
 

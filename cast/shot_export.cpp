@@ -298,7 +298,10 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
   // Piles: one unit cylinder, scaled per pile; and a ground square around the field.
   {
     const MeshData cyl = cylinder(24);
-    Material wood{"pile", {0.45f, 0.12f, 0.08f, 1.0f}, 0.0f, 0.6f};
+    Material wood;
+    wood.name = "pile";
+    wood.base_color = {0.45f, 0.12f, 0.08f, 1.0f};
+    wood.roughness = 0.6f;
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.material = material(wood);
@@ -332,7 +335,10 @@ std::string shot_glb_bytes(const Performance& performance, const Cast& cast,
       ground.normals.insert(ground.normals.end(), gn.begin(), gn.end());
     }
     ground.indices = {0, 1, 2, 0, 2, 3};
-    Material floor{"ground", {0.35f, 0.33f, 0.30f, 1.0f}, 0.0f, 0.9f};
+    Material floor;
+    floor.name = "ground";
+    floor.base_color = {0.35f, 0.33f, 0.30f, 1.0f};
+    floor.roughness = 0.9f;
     tinygltf::Primitive gprim;
     gprim.mode = TINYGLTF_MODE_TRIANGLES;
     gprim.material = material(floor);

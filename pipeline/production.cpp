@@ -19,6 +19,7 @@
 #include "render/colour.h"
 #include "render/environment_map.h"
 #include "render/limits.h"
+#include "render/texture.h"
 
 namespace liondance::pipeline {
 
@@ -196,6 +197,37 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
       d.to_working[i] = render::RGB{w[0], w[1], w[2]};
     }
   }
+  // The cast's textures and sheen (the stage took the factors): sRGB bytes to linear, then to
+  // the working space.
+  for (const cast::CastMember& member : d.cast->members())
+    for (const cast::Material& am : member.character->asset().materials) {
+      if (!am.base_color_texture && am.sheen_color == std::array<float, 3>{0, 0, 0}) continue;
+      for (render::Material& m : d.stage.materials) {
+        if (m.name != am.name) continue;
+        if (const cast::TextureImage* image = am.base_color_texture.get()) {
+          if (!m.base_colour_texture) {
+            std::vector<float> rgb(image->rgb.size());
+            for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+              std::array<float, 3> lin;
+              for (int k = 0; k < 3; ++k) {
+                const double c = image->rgb[i + k] / 255.0;
+                lin[k] = float(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+              }
+              const render::RGB w =
+                  lin[0] * d.to_working[0] + lin[1] * d.to_working[1] + lin[2] * d.to_working[2];
+              rgb[i] = w.r, rgb[i + 1] = w.g, rgb[i + 2] = w.b;
+            }
+            m.base_colour_texture =
+                std::make_shared<render::ImageTexture>(image->width, image->height, std::move(rgb));
+          }
+        }
+        if (am.sheen_color != std::array<float, 3>{0, 0, 0}) {
+          const auto& c = am.sheen_color;
+          m.sheen_colour = c[0] * d.to_working[0] + c[1] * d.to_working[1] + c[2] * d.to_working[2];
+          m.sheen_roughness = am.sheen_roughness;
+        }
+      }
+    }
   if (fur_enabled()) {
     d.groom = std::make_unique<cast::Groom>(*d.cast);
     for (const cast::GroomRegion& r : d.groom->regions()) {

@@ -1,6 +1,6 @@
 liondance_test(cast_test SOURCES asset_generator_test.cpp asset_io_test.cpp character_test.cpp
-  costume_stretch_test.cpp gltf_io_test.cpp groom_test.cpp lion_head_test.cpp shot_export_test.cpp
-  skinning_test.cpp
+  costume_pattern_test.cpp costume_stretch_test.cpp gltf_io_test.cpp groom_test.cpp
+  lion_head_test.cpp shot_export_test.cpp skinning_test.cpp
   LIBS liondance::cast liondance::shot TinyGLTF::TinyGLTF)
 
 # A test of the exported shot run by an outside tool (PROGRAM, found by find_program): a missing
