@@ -169,7 +169,9 @@ lr::Scene strand_furnace(lr::Curves::Basis basis) {
 }
 
 TEST(CurvesRender, WhiteStrandInAFurnaceReturnsTheEnvironment) {
-  for (const auto basis : {lr::Curves::Basis::kRoundBSpline, lr::Curves::Basis::kFlatBSpline}) {
+  using B = lr::Curves::Basis;
+  for (const auto basis :
+       {B::kRoundBSpline, B::kRoundBezier, B::kRoundLinear, B::kFlatBSpline, B::kFlatLinear}) {
     const lr::Scene scene = strand_furnace(basis);
     lr::RenderSettings s = lr::testing::tiny_settings(16, 12, 64);
     s.max_hair_bounces = 64;
@@ -185,8 +187,7 @@ TEST(CurvesRender, WhiteStrandInAFurnaceReturnsTheEnvironment) {
         sum += beauty.at(16, x, y)[1];
         ++n;
       }
-    EXPECT_NEAR(sum / n, 1.0, 0.01)
-        << (basis == lr::Curves::Basis::kFlatBSpline ? "flat" : "round");
+    EXPECT_NEAR(sum / n, 1.0, 0.01) << "basis " << int(basis);
     EXPECT_EQ(r.stats.curves, 1u);
   }
 }
@@ -196,7 +197,8 @@ TEST(CurvesRender, TheRHighlightSitsWhereTheTubeMirrorsTheSun) {
   // glints where the tube's normal bisects the two, r sin 30 = 0.125 m above the axis (on a
   // ribbon, where h says the tube would be). With h of the wrong sign the glint would sit as
   // far below it.
-  for (const auto basis : {lr::Curves::Basis::kRoundBSpline, lr::Curves::Basis::kFlatBSpline}) {
+  for (const auto basis : {lr::Curves::Basis::kRoundBSpline, lr::Curves::Basis::kFlatBSpline,
+                           lr::Curves::Basis::kFlatLinear}) {
     lr::Scene scene = strand_furnace(basis);
     scene.environment.type = lr::Environment::Type::kNone;
     lr::Material::Hair& h = scene.materials[0].hair;
@@ -217,7 +219,7 @@ TEST(CurvesRender, TheRHighlightSitsWhereTheTubeMirrorsTheSun) {
         rows[size_t(y)] += beauty.at(16, x, y)[1];
     // 0.262 m over 6 rows: 0.125 m up is row 3 (rows from the top).
     const int brightest = int(std::max_element(rows.begin(), rows.end()) - rows.begin());
-    const char* what = basis == lr::Curves::Basis::kFlatBSpline ? "flat" : "round";
+    const char* what = basis == lr::Curves::Basis::kRoundBSpline ? "round" : "flat";
     EXPECT_GE(brightest, 2) << what;
     EXPECT_LE(brightest, 4) << what;
     EXPECT_GT(rows[3], 3 * rows[8]) << what;
