@@ -19,6 +19,7 @@ add_library(liondance_render
   camera.cpp
   curves.cpp
   distribution.cpp
+  embree_curves.cpp
   embree_scene.cpp
   environment.cpp
   film.cpp

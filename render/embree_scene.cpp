@@ -7,6 +7,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "render/embree_curves.h"
+
 namespace liondance::render {
 
 MeshData prepare_mesh(const Mesh& mesh) {
@@ -98,75 +100,6 @@ RTCGeometry make_geometry(RTCDevice device, const MeshData& mesh, RTCBuildQualit
                                                              RTC_FORMAT_UINT3, 3 * sizeof(uint32_t),
                                                              mesh.triangle_count()));
   std::copy(mesh.indices.begin(), mesh.indices.end(), idx);
-  rtcSetGeometryBuildQuality(geom, quality);
-  rtcCommitGeometry(geom);
-  return geom;
-}
-
-static_assert(sizeof(CurvePoint) == 4 * sizeof(float), "CurvePoint is Embree's FLOAT4 vertex");
-
-// The intersect context a ray carries, extended with the fibre segment it must not hit again.
-struct SkipContext {
-  RTCIntersectContext context;
-  unsigned geometry = RTC_INVALID_GEOMETRY_ID;
-  unsigned segment = 0;
-  float distance = 0;
-};
-
-// Intersect and occlusion filter of every curve geometry: drops hits on the fibre segment the
-// ray leaves, and on its neighbours nearer than the skip distance.
-void skip_own_fibre(const RTCFilterFunctionNArguments* args) {
-  const auto* skip = reinterpret_cast<const SkipContext*>(args->context);
-  if (skip->geometry == RTC_INVALID_GEOMETRY_ID) return;
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != -1) continue;
-    if (RTCHitN_geomID(args->hit, args->N, i) != skip->geometry) continue;
-    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-    const bool neighbour = prim + 1 == skip->segment || prim == skip->segment + 1;
-    if (prim == skip->segment ||
-        (neighbour && RTCRayN_tfar(args->ray, args->N, i) < skip->distance))
-      args->valid[i] = 0;
-  }
-}
-
-RTCGeometryType curve_type(Curves::Basis basis) {
-  switch (basis) {
-    case Curves::Basis::kRoundBSpline:
-      return RTC_GEOMETRY_TYPE_ROUND_BSPLINE_CURVE;
-    case Curves::Basis::kRoundBezier:
-      return RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE;
-    case Curves::Basis::kRoundLinear:
-      return RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE;
-    case Curves::Basis::kFlatBSpline:
-      return RTC_GEOMETRY_TYPE_FLAT_BSPLINE_CURVE;
-    case Curves::Basis::kFlatLinear:
-      return RTC_GEOMETRY_TYPE_FLAT_LINEAR_CURVE;
-  }
-  return RTC_GEOMETRY_TYPE_ROUND_BSPLINE_CURVE;
-}
-
-void copy_curve_points(RTCGeometry geom, unsigned step, const std::vector<CurvePoint>& points) {
-  void* dst = rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX, step);
-  std::memcpy(dst, points.data(), points.size() * sizeof(CurvePoint));
-}
-
-// A new Embree curve geometry: one FLOAT4 vertex buffer per time step, a UINT index buffer of
-// each segment's first control point.
-RTCGeometry make_curve_geometry(RTCDevice device, const CurvesData& curves,
-                                RTCBuildQuality quality) {
-  RTCGeometry geom = rtcNewGeometry(device, curve_type(curves.basis));
-  const unsigned steps = unsigned(curves.points.size());
-  rtcSetGeometryTimeStepCount(geom, steps);
-  for (unsigned s = 0; s < steps; ++s) {
-    rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, s, RTC_FORMAT_FLOAT4, sizeof(CurvePoint),
-                            curves.points[s].size());
-    copy_curve_points(geom, s, curves.points[s]);
-  }
-  auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(uint32_t), curves.segments.size()));
-  std::copy(curves.segments.begin(), curves.segments.end(), idx);
-  rtcSetGeometryIntersectFilterFunction(geom, skip_own_fibre);
-  rtcSetGeometryOccludedFilterFunction(geom, skip_own_fibre);
   rtcSetGeometryBuildQuality(geom, quality);
   rtcCommitGeometry(geom);
   return geom;
