@@ -2,7 +2,6 @@
 
 #include <embree3/rtcore.h>
 
-#include <cstring>
 #include <map>
 #include <mutex>
 #include <stdexcept>
