@@ -315,11 +315,13 @@ void Performance::build_keys() {
     return Scored{cost, widest_gap};
   };
 
-  // Provisional keys (the plain rules) so that pose_at works during the search.
+  // Provisional keys (the plain rules) so that pose_at works during the search; the jumps fly
+  // between the stances they hold, kept up to date as each key changes.
   for (std::size_t i = 0; i < n; ++i) {
     keys_[i][kHeadDancer] = trunk(i, kHeadDancer, 0.0, 0.0, 0.0);
     keys_[i][kTailDancer] = trunk(i, kTailDancer, 40.0 * kDegree, 0.0, 0.0);
   }
+  hold_keys();
   // Two passes: forward, each key against the step into it; then each key against both of
   // its steps, with all the others set.
   auto search_keys = [&](bool both, const std::vector<char>& which) {
@@ -334,6 +336,7 @@ void Performance::build_keys() {
       for (double dip : {0.0, -0.04, 0.04, -0.08, 0.08})
         for (double shift : {0.0, -0.06, 0.06, -0.12, 0.12, -0.2}) {
           keys_[i][kHeadDancer] = trunk(i, kHeadDancer, 0.0, shift * hk, dip * hk);
+          hold_key(i);
           const double cost = score(i, kHeadDancer).cost + 10.0 * (dip * dip + shift * shift);
           if (cost < best) {
             best = cost;
@@ -341,6 +344,7 @@ void Performance::build_keys() {
           }
         }
       keys_[i][kHeadDancer] = chosen;
+      hold_key(i);
     }
     // Tail dancer: how far it bends forward, how far its pelvis leans ahead of its feet, how much
     // lower it sits; hands within easy reach of the waist, every part clear of the head dancer.
@@ -353,6 +357,7 @@ void Performance::build_keys() {
       KeyPosture chosen = keys_[i][kTailDancer];
       auto tail_try = [&](double bend, double shift, double dip) {
         keys_[i][kTailDancer] = trunk(i, kTailDancer, bend, shift * tk, dip * tk);
+        hold_key(i);
         const double pref = bend - 40.0 * kDegree;
         const Scored scored = score(i, kTailDancer);
         const double cost = scored.cost + 0.5 * pref * pref + 2.0 * shift * shift + 4.0 * dip * dip;
@@ -384,6 +389,7 @@ void Performance::build_keys() {
         for (double dip : {0.0, -0.05, -0.1})
           tail_try(0.0, 0.0, dip);
       keys_[i][kTailDancer] = chosen;
+      hold_key(i);
     }
   };
   for (int pass = 0; pass < kSearchPasses; ++pass)

@@ -73,6 +73,7 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
   build_keys();
   build_actions();
   refine_foot_yaws(rule_yaw);
+  hold_keys();
 }
 
 Performance::Performance(planner::Piles piles, std::vector<planner::Configuration> configurations,
@@ -101,6 +102,7 @@ Performance::Performance(planner::Piles piles, std::vector<planner::Configuratio
   build_swings();
   keys_ = search.keys;
   build_actions();
+  hold_keys();
 }
 
 PerformanceSearch Performance::search() const {
@@ -126,7 +128,7 @@ double Performance::airborne(int d, Located at, double t) const {
          smooth5((fl.t_absorbed - t) / (fl.t_absorbed - fl.t_land));
 }
 
-Performance::Footing Performance::footing(Located at) const {
+Performance::Footing Performance::footing(Located at, double t) const {
   auto of = [&](std::size_t i) {
     const planner::Configuration& q = configurations_[i];
     Footing f;
@@ -144,7 +146,17 @@ Performance::Footing Performance::footing(Located at) const {
   const Footing a = of(at.step);
   if (steps() == 0) return a;
   const Footing b = of(at.step + 1);
-  const double s = smooth5(at.u);
+  // A step moves the footing over the step; a jump over its flights (the feet are on the
+  // plates they left until they take off, and on the new ones once they land).
+  double s = smooth5(at.u);
+  const Transition& tr = transitions_[at.step];
+  if (tr.kind != planner::MoveKind::kStep) {
+    double phase = 0.0;
+    int flying = 0;
+    for (int d = 0; d < 2; ++d)
+      if (tr.flight[d] >= 0) phase += flight_phase(flights_[tr.flight[d]], t), ++flying;
+    s = smooth5(phase / flying);
+  }
   auto m = [s](double x, double y) { return x + s * (y - x); };
   return {m(a.separation, b.separation),
           m(a.dz, b.dz),
@@ -155,7 +167,19 @@ DancerPoses Performance::pose_at(double t) const {
   return evaluate(t, true);
 }
 
-DancerPoses Performance::evaluate(double t, bool with_tail) const {
+void Performance::hold_keys() {
+  held_.assign(configurations_.size(), {});
+  for (std::size_t i = 0; i < configurations_.size(); ++i)
+    hold_key(i);
+}
+
+void Performance::hold_key(std::size_t i) {
+  // At a configuration's own time only its key counts (u = 0 of the move leaving it, u = 1 of
+  // the last), so the others' held pelvises do not enter.
+  evaluate(i < steps() ? transitions_[i].t_begin : step_begin(steps()), true, &held_[i]);
+}
+
+DancerPoses Performance::evaluate(double t, bool with_tail, std::array<Vec3, 2>* held) const {
   t = std::clamp(t, 0.0, duration());
   if (high_stand_ && t > step_begin(steps())) return evaluate_high_stand(t);
   DancerPoses out;
@@ -172,14 +196,14 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
 
   // Head dancer: trunk, feet on their targets, hands on the lion head's handles.
   const Skeleton& hs = skeletons_[kHeadDancer];
-  KeyPosture hk = blended(kHeadDancer, at, t);
+  KeyPosture hk = blended(kHeadDancer, at, t, held != nullptr);
   Targets ht;
   for (int side = 0; side < 2; ++side) {
     ht.sole[side] = out.feet[side].sole;
     ht.foot_yaw[side] = out.feet[side].yaw;
     ht.relax[side] = out.feet[side].relax;
   }
-  const Footing where = footing(at);
+  const Footing where = footing(at, t);
   // Its hips where the grip model has them: sat back towards the tail dancer as far as the
   // separation needs, inside its band (but in the air).
   hk.pelvis -= grip_.sit_back(where.separation, where.dz) * heading(hk.yaw);
@@ -191,6 +215,8 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
     const double stepping = std::max(out.feet[0].relax, out.feet[1].relax);
     hk.pelvis.z = z + (1.0 - airborne(kHeadDancer, at, t)) * (1.0 - stepping) * (hk.pelvis.z - z);
   }
+  if (held)
+    (*held)[kHeadDancer] = hk.pelvis + grip_.sit_back(where.separation, where.dz) * heading(hk.yaw);
   constrain_pelvis(hs, hk, ht.sole, ht.foot_yaw, ht.relax, drops(0));
   guard_hips(hs, hk, ht.sole, ht.foot_yaw);
   const Transform prop = lion_head(hs, hk, beats, rhythm_.exaggeration);
@@ -203,7 +229,7 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
 
   // Tail dancer: trunk, feet, hands on the head dancer's waist.
   const Skeleton& ts = skeletons_[kTailDancer];
-  KeyPosture tk = blended(kTailDancer, at, t);
+  KeyPosture tk = blended(kTailDancer, at, t, held != nullptr);
   Targets tt;
   for (int side = 0; side < 2; ++side) {
     tt.sole[side] = out.feet[2 + side].sole;
@@ -219,6 +245,7 @@ DancerPoses Performance::evaluate(double t, bool with_tail) const {
                      hip_room(ts, tk, tt.sole, tt.foot_yaw));
     tk.pelvis.z = z + (1.0 - airborne(kTailDancer, at, t)) * (tk.pelvis.z - z);
   }
+  if (held) (*held)[kTailDancer] = tk.pelvis;
   // The hips' room again where the pelvis has moved to the belt.
   fit_tail_trunk(ts, tk, grips, hip_room(ts, tk, tt.sole, tt.foot_yaw));
   guard_hips(ts, tk, tt.sole, tt.foot_yaw);

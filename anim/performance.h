@@ -250,9 +250,12 @@ class Performance {
   };
   Located locate(double t) const;
   // pose_at, optionally without the tail dancer (the head dancer's key search needs only it).
-  DancerPoses evaluate(double t, bool with_tail) const;
+  // `held`, when given, gets each dancer's pelvis as the grip model places it before the
+  // adjustments every moment repeats (the head dancer's sit-back): hold_keys reads it.
+  DancerPoses evaluate(double t, bool with_tail, std::array<Vec3, 2>* held = nullptr) const;
   DancerPoses search_pose(double t, bool with_tail);  // evaluate, counted in search_poses_
-  KeyPosture blended(int dancer, Located at, double t) const;
+  // `raw`: a jump flies from the keys themselves, not from held_ (hold_key computing it).
+  KeyPosture blended(int dancer, Located at, double t, bool raw = false) const;
   void build_plants();
   void build_timing();  // transitions_ and flights_ from the plants' places, then plant times
   void settle_plant(Plant& p) const;  // its headings per configuration and its lock, from yaw
@@ -271,15 +274,22 @@ class Performance {
   void build_keys();
   void build_actions();
   void build_swings();
+  // Where each dancer's pelvis stands in each configuration once the grip model has placed it
+  // (the head dancer's band, the tail dancer's hips at the belt): a jump leaves from and lands
+  // on these, so the dancers fly between two stances that hold the belt. hold_key redoes one
+  // configuration's (the key search, after changing its key).
+  void hold_keys();
+  void hold_key(std::size_t configuration);
 
-  // Where the dancers' feet midpoints stand at a moment (blended over a move as the trunks are):
+  // Where the dancers' feet midpoints stand at a moment (blended over a step as the trunks are,
+  // over a jump as its flights carry the feet):
   // their separation, the head dancer's plates above the tail dancer's, and each one's plates.
   struct Footing {
     double separation = 0.0;
     double dz = 0.0;
     std::array<double, 2> plates{};
   };
-  Footing footing(Located at) const;
+  Footing footing(Located at, double t) const;
   // How far dancer d is into a jump's flight, 0 standing to 1 in the air (C2 but at the push's
   // start and the absorption's end, where it is C1).
   double airborne(int d, Located at, double t) const;
@@ -300,6 +310,7 @@ class Performance {
   std::vector<Flight> flights_;  // one per jumping dancer per jump
   std::vector<Action> actions_;
   std::vector<std::array<KeyPosture, 2>> keys_;
+  std::vector<std::array<Vec3, 2>> held_;  // hold_keys
   std::size_t search_poses_ = 0;
 
   // The high stand (high_stand.cpp): evaluate goes there after step_begin(steps()).

@@ -263,7 +263,13 @@ FlightPath Performance::flight_path(std::size_t i, int d) const {
 // absorption's depth at half the flight's speed (over the feet; flight_pelvis adds the keys'
 // lean).
 void Performance::shape_flight(Flight& f) const {
-  f.pelvis_crouch = f.path.pelvis_off - (0.5 * (f.t_off - f.t_crouch)) * f.launch_velocity();
+  // The push gains the launch speed from rest: the pelvis travels half the push's time at it.
+  // The tail dancer in the lion's jump sinks straight down instead, its hips staying over its
+  // feet where the grip model has them (planner/troupe.h), and gains its speed as it rises.
+  Vec3 v = f.launch_velocity();
+  if (f.dancer == kTailDancer && transitions_[f.step].kind == planner::MoveKind::kLionJump)
+    v = {0.0, 0.0, v.z};
+  f.pelvis_crouch = f.path.pelvis_off - (0.5 * (f.t_off - f.t_crouch)) * v;
   f.pelvis_absorbed = f.path.pelvis_land + (0.5 * (f.t_absorbed - f.t_land)) * f.landing_velocity();
 }
 

@@ -134,7 +134,7 @@ void Performance::build_swings() {
   }
 }
 
-KeyPosture Performance::blended(int d, Located at, double t) const {
+KeyPosture Performance::blended(int d, Located at, double t, bool raw) const {
   if (steps() == 0) return keys_[0][d];
   const KeyPosture& k0 = keys_[at.step][d];
   const KeyPosture& k1 = keys_[at.step + 1][d];
@@ -144,7 +144,10 @@ KeyPosture Performance::blended(int d, Located at, double t) const {
     // A jumping dancer's pelvis crouches, flies and absorbs; its trunk leans into the crouch.
     if (tr.flight[d] < 0) return k;
     const Flight& f = flights_[tr.flight[d]];
-    k.pelvis = flight_pelvis(f, k0.pelvis, k1.pelvis, t);
+    // From the stance the grip model holds to the one it holds next.
+    const bool held = !raw && !held_.empty();
+    k.pelvis = flight_pelvis(f, held ? held_[at.step][d] : k0.pelvis,
+                             held ? held_[at.step + 1][d] : k1.pelvis, t);
     const double lean = kCrouchLean * flight_crouch(f, t);
     k.pelvis_pitch += 0.4 * lean;
     k.chest_pitch += 0.6 * lean;
