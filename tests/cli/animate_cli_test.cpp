@@ -100,10 +100,9 @@ TEST(CliAnimate, ACompetitionSetAtRealSpacingIsCrossedWithJumpsHeldTogether) {
   expect_real_set_held_together("3");
 }
 
-// Known failure, left for the next session (docs/anim.md, Status): on seed 1 the tail dancer's
-// hands come 104 mm off the belt for about 0.7 s in the lion's jumps onto and off the tall pole
-// at the crest (steps 6 and 7): the planner checks the flight at mid-flight with the feet on
-// straight lines, while the animator flies each dancer on its own parabola and airtime.
+// Known failure (docs/anim.md, Status): on seed 1 the tail dancer's hands come 54 mm off the
+// belt for 20 ms before the landing of the lion's jump off the crest (step 6), 4 mm past the
+// report's 50 mm.
 TEST(CliAnimate, DISABLED_RealSpacingSeed1HoldsTheBeltOverTheCrest) {
   expect_real_set_held_together("1");
 }
