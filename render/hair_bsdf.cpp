@@ -36,7 +36,7 @@ RGB hair_sigma_a_from_melanin(float eumelanin, float pheomelanin) {
 
 namespace {
 
-// Chiang et al. eq. 9: a fit of the multiple-scattered colour c of a fur patch against sigma_a,
+// Chiang et al.'s fit of the multiple-scattered colour c of a fur patch against sigma_a,
 // sigma_a = (ln c / d(beta_n))^2.
 float colour_fit_denominator(float beta_n) {
   const float b = std::clamp(beta_n, 0.0f, 1.0f);
@@ -115,7 +115,7 @@ float fresnel_dielectric(float cos_theta_i, float eta) {
 
 HairBsdf::HairBsdf(const HairParams& p)
     : h_(std::clamp(p.h, -1.0f, 1.0f)), eta_(p.eta), sigma_a_(p.sigma_a) {
-  // Chiang et al. eqs. 7 and 8: roughness to the lobes' variance and the logistic's scale, fitted
+  // Chiang et al.'s mapping of roughness to the lobes' variance and the logistic's scale, fitted
   // so that the roughnesses look perceptually uniform.
   const float bm = std::clamp(p.beta_m, 0.0f, 1.0f), bn = std::clamp(p.beta_n, 0.0f, 1.0f);
   const float root_v = 0.726f * bm + 0.812f * bm * bm + 3.7f * std::pow(bm, 20.0f);

@@ -16,10 +16,11 @@
 
 namespace liondance::render {
 
-// Absorption coefficient (per fibre diameter) of eumelanin and pheomelanin concentrations.
+// Absorption coefficient of eumelanin and pheomelanin concentrations, per fibre radius (the
+// model is a cylinder of radius 1: a chord through it is 2 cos gamma_t long).
 RGB hair_sigma_a_from_melanin(float eumelanin, float pheomelanin);
-// The absorption that makes a fibre of azimuthal roughness beta_n look `colour` (Chiang et al.
-// section 4.2); colour is clamped to [1e-4, 1] (white absorbs nothing).
+// The absorption that makes a fibre of azimuthal roughness beta_n look `colour` (Chiang et
+// al.'s fit); colour is clamped to [1e-4, 1] (white absorbs nothing).
 RGB hair_sigma_a_from_colour(RGB colour, float beta_n);
 // Its inverse: the colour a fibre of absorption sigma_a shows (the albedo AOV of a hair hit).
 RGB hair_colour_from_sigma_a(RGB sigma_a, float beta_n);
