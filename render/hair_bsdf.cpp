@@ -29,7 +29,7 @@ float logistic_cdf(float x, float s) {
 }  // namespace
 
 RGB hair_sigma_a_from_melanin(float eumelanin, float pheomelanin) {
-  // Absorption per unit concentration (Donner & Jensen's measured spectra, reduced to RGB).
+  // Absorption per unit concentration, reduced to RGB (the values pbrt-v4 uses).
   const RGB eu(0.419f, 0.697f, 1.37f), pheo(0.187f, 0.4f, 1.05f);
   return eu * std::max(0.0f, eumelanin) + pheo * std::max(0.0f, pheomelanin);
 }
