@@ -6,7 +6,8 @@
 namespace liondance::render {
 
 namespace {
-constexpr float kMaxColour = 1.001f;
+// A little slack beyond [0, 1]: colours converted into a working space round
+constexpr float kColourSlack = 1e-3f;
 }  // namespace
 
 int basis_order(Curves::Basis basis) {
@@ -31,8 +32,8 @@ CurvesData prepare_curves(const Curves& curves) {
          std::to_string(curves.points_per_strand.size()) + " strands");
   for (size_t i = 0; i < curves.colours.size(); ++i) {
     const RGB& c = curves.colours[i];
-    // A little slack above 1: colours converted into a working space round
-    if (!c.is_finite() || c.r < 0 || c.g < 0 || c.b < 0 || c.max_component() > kMaxColour)
+    const float lo = -kColourSlack, hi = 1 + kColourSlack;
+    if (!c.is_finite() || c.r < lo || c.g < lo || c.b < lo || c.max_component() > hi)
       fail("strand " + std::to_string(i) + ": colour outside [0, 1]");
   }
 
