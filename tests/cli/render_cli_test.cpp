@@ -63,7 +63,7 @@ TEST(RenderCli, RendersFramesWithLogMovieAndSheet) {
     EXPECT_GT(j["rays_per_second"].get<double>(), 1000.0);
     EXPECT_GT(j["peak_memory_mb"].get<double>(), 1.0);
     EXPECT_GT(j["triangles"].get<std::uint64_t>(), 1000u) << "the lions, piles and ground";
-    EXPECT_EQ(j["curves"].get<std::uint64_t>(), 0u);
+    EXPECT_GT(j["curves"].get<std::uint64_t>(), 300000u) << "the fur (docs/cast.md)";
   }
   EXPECT_EQ(lines[2]["frame"], 3);
   EXPECT_GT(fs::file_size(dir / "out/tiny.mp4"), 1000u) << describe(r);
