@@ -35,3 +35,9 @@ add_executable(fur_bench fur_bench.cpp)
 target_link_libraries(fur_bench PRIVATE liondance::render)
 target_include_directories(fur_bench PRIVATE ${PROJECT_SOURCE_DIR})
 liondance_target_defaults(fur_bench)
+
+# One hair strand, ours, for bench/cycles/hair_compare.py (against Cycles' Principled Hair).
+add_executable(hair_strand cycles/hair_strand.cpp)
+target_link_libraries(hair_strand PRIVATE liondance::render)
+target_include_directories(hair_strand PRIVATE ${PROJECT_SOURCE_DIR})
+liondance_target_defaults(hair_strand)
