@@ -113,7 +113,8 @@ Stance in_flight(const Piles& piles, const Configuration& from, const Configurat
     const Pile& a = piles[from[k]];
     const Pile& b = piles[to[k]];
     s.p[k] = a.ground() + u * (b.ground() - a.ground());
-    s.z[k] = a.height + u * (b.height - a.height) + flight_bump(flight.airtime, u);
+    s.z[k] = a.height + u * (b.height - a.height);
+    if (from[k] != to[k]) s.z[k] += flight_bump(flight.airtime, u);
   }
   s.frame();
   return s;
@@ -158,7 +159,9 @@ std::string moment_name(const LionFlight& f, double s) {
 
 bool flight(const Piles& piles, const Limits& limits, const Configuration& from,
             const Configuration& to, std::vector<Violation>* out) {
-  const LionFlight f = lion_flight(piles, from, to, limits.lion_jump_lag);
+  // The lag is the lion's jump's: a dancer's jump flies one dancer, its partner standing.
+  const bool both = from[kHeadLeft] != to[kHeadLeft] && from[kTailLeft] != to[kTailLeft];
+  const LionFlight f = lion_flight(piles, from, to, both ? limits.lion_jump_lag : 0.0);
   bool ok = true;
   for (double s : flight_moments(f)) {
     const Stance at = in_flight(piles, from, to, f, s);
@@ -296,7 +299,8 @@ std::vector<Violation> check_transition(const Piles& piles, const Limits& limits
         out.push_back({Condition::kStep, who + format_text("drops %.3f m", -dz) + " (max_" + name +
                                              "_down " + shortest_text(down) + ")"});
     }
-    if (*kind == MoveKind::kLionJump) flight(piles, limits, from, to, &out);
+    if (*kind == MoveKind::kLionJump || *kind == MoveKind::kJump)
+      flight(piles, limits, from, to, &out);
   }
   for (Violation& v : check_configuration(piles, limits, to))
     out.push_back(std::move(v));

@@ -47,10 +47,11 @@ std::vector<Violation> check_transition(const Piles& piles, const Limits& limits
 // The same tests as check_configuration without building messages (the search's hot path).
 bool is_legal(const Piles& piles, const Limits& limits, const Configuration& q);
 
-// A lion's jump from -> to in flight (planner/flight.h): L2, L5's maximum and L7 at the
-// moments flight_moments names, the feet on straight lines over the ground, the dancers on
-// their parabolas, the tail dancer Limits::lion_jump_lag behind. check_flight reports the first
-// moment that fails.
+// A jump from -> to in flight (planner/flight.h): the lion's jump, or a dancer's jump (one
+// dancer flies, its partner stands; no lag). L2, L5's maximum and L7 at the moments
+// flight_moments names, the feet on straight lines over the ground, the flying dancers on
+// their parabolas, the tail dancer Limits::lion_jump_lag behind in the lion's jump.
+// check_flight reports the first moment that fails.
 bool flight_is_legal(const Piles& piles, const Limits& limits, const Configuration& from,
                      const Configuration& to);
 std::vector<Violation> check_flight(const Piles& piles, const Limits& limits,

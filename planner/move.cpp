@@ -114,7 +114,8 @@ void for_each_move(const Field& field, const Configuration& q, bool jumps,
       Configuration next = q;
       next[l] = at.left;
       next[r] = at.right;
-      if (is_legal(piles, limits, next)) visit(next, MoveKind::kJump);
+      if (is_legal(piles, limits, next) && flight_is_legal(piles, limits, q, next))
+        visit(next, MoveKind::kJump);
     }
   }
   // The dancers' separation first: it rejects most pairs without touching the legality test.

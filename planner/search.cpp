@@ -424,7 +424,8 @@ Plan Planner::Impl::search(const Configuration& start, const Configuration& goal
             Configuration next = q;
             next[l] = p.at.left;
             next[r] = p.at.right;
-            if (!is_legal(piles, limits, next)) continue;
+            if (!is_legal(piles, limits, next) || !flight_is_legal(piles, limits, q, next))
+              continue;
             offer(n, next, gn + plus_soft_costs(costs.jump + p.effort, next));
           }
         }

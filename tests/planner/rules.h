@@ -108,7 +108,8 @@ inline bool foot_ok(const std::vector<P>& p, const lp::Limits& l, int from, int 
 // L5's maximum and L7 at evenly spaced moments and where the tail dancer leaves and the head
 // dancer lands.
 inline bool flight_ok(const std::vector<P>& p, const lp::Limits& l, const Q& a, const Q& b) {
-  const double lag = std::clamp(l.lion_jump_lag, 0.0, 1.0);
+  const bool lion = a[0] != b[0] && a[2] != b[2];  // a dancer's jump flies one dancer, no lag
+  const double lag = lion ? std::clamp(l.lion_jump_lag, 0.0, 1.0) : 0.0;
   double airtime = 0.0;
   for (int d = 0; d < 2; ++d) {
     const double dx = 0.5 * (p[b[2 * d]].x + p[b[2 * d + 1]].x - p[a[2 * d]].x - p[a[2 * d + 1]].x);
@@ -128,7 +129,8 @@ inline bool flight_ok(const std::vector<P>& p, const lp::Limits& l, const Q& a, 
       const double u = std::clamp(k < 2 ? t : t - lag, 0.0, 1.0);
       const P &from = p[a[k]], &to = p[b[k]];
       f[k] = {from.x + u * (to.x - from.x), from.y + u * (to.y - from.y),
-              from.z + u * (to.z - from.z) + 0.5 * 9.81 * airtime * airtime * u * (1.0 - u)};
+              from.z + u * (to.z - from.z) +
+                  (a[k] != b[k] ? 0.5 * 9.81 * airtime * airtime * u * (1.0 - u) : 0.0)};
     }
     const Frame s = frame(f);
     if (!tail_behind(f, s) || s.sep > l.max_separation) return false;
@@ -144,7 +146,7 @@ inline bool move_ok(const std::vector<P>& p, const lp::Limits& l, const Q& a, co
   if (kind == Kind::kNone || (kind != Kind::kStep && !jumps)) return false;
   for (int k = 0; k < 4; ++k)
     if (a[k] != b[k] && !foot_ok(p, l, a[k], b[k], kind == Kind::kStep)) return false;
-  if (kind == Kind::kLion && !flight_ok(p, l, a, b)) return false;
+  if ((kind == Kind::kLion || kind == Kind::kJump) && !flight_ok(p, l, a, b)) return false;
   return legal(p, l, b);
 }
 
