@@ -39,6 +39,10 @@ constexpr DofRange kLocked{0.0, 0.0};
 constexpr double kFree = 1e9;
 
 const std::array<JointLimits, kJointCount>& limits_table() {
+  // The knee and the ankle as the planner's leg reach sees them: one description.
+  static const planner::Troupe p;
+  static const DofRange knee{0.0, p.knee_flexion_max};
+  static const DofRange ankle_flexion{-p.ankle_dorsiflexion_max, p.ankle_plantarflexion_max};
   static const std::array<JointLimits, kJointCount> table = {
       make({-kFree, kFree}, {-kFree, kFree}, {-kFree, kFree}),  // pelvis (root)
       make(deg(-30, 85), deg(-35, 35), deg(-45, 45)),           // chest: bend, side, twist
@@ -50,14 +54,15 @@ const std::array<JointLimits, kJointCount>& limits_table() {
       make(deg(-150, 0), kLocked, deg(-90, 90)),                // r_elbow
       make(deg(-80, 70), deg(-35, 25), kLocked),                // r_hand
       make(deg(-125, 30), deg(-30, 60), deg(-45, 45)),          // l_hip: -a flexion, +b abd.
-      make(deg(0, 150), kLocked, kLocked),                      // l_knee: +a flexion
-      // Ankle b: inversion 35, eversion 20 degrees (AAOS, Greene & Heckman 1994: inversion
-      // 35, eversion 15; Norkin & White 2016: eversion 0-20). For the left foot -b turns the
+      make(knee, kLocked, kLocked),                             // l_knee: +a flexion
+      // Ankle: the performers' ranges (planner/troupe.h). For the left foot -b turns the
       // sole to face medially (-y, inversion); the right foot mirrors it.
-      make(deg(-45, 50), deg(-35, 20), deg(-30, 30)),   // l_ankle: -a dorsiflexion
+      make(ankle_flexion, {-p.ankle_inversion_max, p.ankle_eversion_max},
+           deg(-30, 30)),                               // l_ankle: -a dorsiflexion
       make(deg(-125, 30), deg(-60, 30), deg(-45, 45)),  // r_hip: -b abduction
-      make(deg(0, 150), kLocked, kLocked),              // r_knee
-      make(deg(-45, 50), deg(-20, 35), deg(-30, 30)),   // r_ankle: +b inversion
+      make(knee, kLocked, kLocked),                     // r_knee
+      make(ankle_flexion, {-p.ankle_eversion_max, p.ankle_inversion_max},
+           deg(-30, 30)),  // r_ankle: +b inversion
   };
   return table;
 }

@@ -235,6 +235,16 @@ std::vector<Violation> check_configuration(const Piles& piles, const Limits& lim
                      std::string(dancer_name(dancer)) +
                          format_text("'s feet differ by %.3f m in height (max_height_gap %.3g)",
                                      gap, limits.max_height_gap)});
+    if (!limits.legs.holds(dancer, spread, gap))
+      out.push_back(
+          {Condition::kFeet,
+           std::string(dancer_name(dancer)) +
+               format_text("'s feet differ by %.3f m in height at a %.3f m spread", gap, spread) +
+               format_text(": its legs span at most %.3f m there",
+                           limits.legs.max_gap(dancer, spread), 0.0) +
+               format_text(" (hip to ankle from %.3f m, the knee folded to its range, to %.3f m "
+                           "standing)",
+                           limits.legs.shortest(dancer), limits.legs.longest(dancer))});
   }
 
   if (!(s.separation2 >= limits.min_separation * limits.min_separation))
@@ -348,6 +358,10 @@ bool is_legal(const Piles& piles, const Limits& limits, const Configuration& q) 
     Vec2 v = p[l] - p[l + 1];
     double spread2 = dot(v, v);
     if (spread2 < min2 || spread2 > max2 || !(cross(facing, v) > 0.0)) return false;
+    if (limits.legs.enabled() &&
+        !limits.legs.holds(l / 2, std::sqrt(spread2),
+                           std::abs(piles[q[l]].height - piles[q[l + 1]].height)))
+      return false;
   }
   for (int a : {kHeadLeft, kHeadRight})
     for (int b : {kTailLeft, kTailRight})

@@ -26,6 +26,9 @@ struct Limits {
   double min_spread = 0.25;
   double max_spread = 1.0;
   double max_height_gap = 0.6;
+  // L4 with the performers' model: both legs reach their plates, the knee within its range
+  // (planner/troupe.h). Disabled by default (the paper's model); shot files turn it on.
+  LegReach legs;
   // L1, L4, L6: a plate at least this big holds both feet of one dancer (never feet of both
   // dancers); that dancer's spread and left-right conditions are then waived.
   double shared_plate_radius = 0.18;

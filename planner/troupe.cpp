@@ -71,6 +71,28 @@ Span ahead_span(const Troupe& t, const std::vector<Shoulder>& leans, double up, 
 
 }  // namespace
 
+LegReach::LegReach(const Troupe& troupe) : enabled_(true) {
+  for (int d = 0; d < 2; ++d) {
+    const Performer& p = d == 0 ? troupe.head : troupe.tail;
+    const double thigh = (Proportions::kHip - Proportions::kKnee) * p.height;
+    const double shank = (Proportions::kKnee - Proportions::kAnkle) * p.height;
+    shortest_[d] = std::sqrt(thigh * thigh + shank * shank +
+                             2.0 * thigh * shank * std::cos(troupe.knee_flexion_max));
+    longest_[d] = troupe.stand * p.leg();
+  }
+}
+
+double LegReach::max_gap(int dancer, double spread) const {
+  if (!enabled_) return kInf;
+  // Hips midway across: each ankle is spread / 2 to the side. The lower ankle at most
+  // `longest` from the hips, the higher at least `shortest`.
+  const double side2 = 0.25 * spread * spread;
+  const double far2 = longest_[dancer] * longest_[dancer],
+               near2 = shortest_[dancer] * shortest_[dancer];
+  if (side2 > far2) return -kInf;
+  return std::sqrt(far2 - side2) - std::sqrt(std::max(0.0, near2 - side2));
+}
+
 double hip_low(const Troupe& troupe, int dancer) {
   const Performer& p = dancer == 0 ? troupe.head : troupe.tail;
   return p.ankle() + (dancer == 0 ? troupe.head_crouch : troupe.crouch) * p.leg();

@@ -42,6 +42,8 @@ struct Performer {
   friend bool operator==(const Performer&, const Performer&) = default;
 };
 
+inline constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+
 // The two dancers, the postures the grip model lets them take, and the costume.
 struct Troupe {
   Performer head;
@@ -64,6 +66,14 @@ struct Troupe {
   // leaning its trunk forward to balance the lion head (x scale): it gives the grip that much
   // more room, and the animator sits it back only as far as the grip needs (GripReach::sit_back).
   double head_sit_back = 0.15;
+  // The knee's and the ankle's ranges (radians; AAOS, Greene & Heckman 1994; Norkin & White
+  // 2016): the animator's joint limits (anim/skeleton.h) and the planner's leg reach (LegReach)
+  // are both read from here.
+  double knee_flexion_max = 150.0 * kRadiansPerDegree;
+  double ankle_dorsiflexion_max = 45.0 * kRadiansPerDegree;
+  double ankle_plantarflexion_max = 50.0 * kRadiansPerDegree;
+  double ankle_inversion_max = 35.0 * kRadiansPerDegree;
+  double ankle_eversion_max = 20.0 * kRadiansPerDegree;
   // The lion's body cloth from the back of the head to the tail dancer's hips: the dancers'
   // feet midpoints can never stand further apart than this less the head's overhang.
   double costume_length = 2.2;
@@ -130,6 +140,30 @@ class GripReach {
 // the animator keeps its dancers' hips inside it.
 double hip_low(const Troupe& troupe, int dancer);  // 0 head dancer, 1 tail dancer
 double hip_high(const Troupe& troupe, int dancer);
+
+// The legs' reach (L4 with the performers' model): a dancer stands on two plates `spread`
+// apart (horizontally) and `gap` apart in height when one hip height puts both ankles within
+// its legs' span, from the knee folded to knee_flexion_max (hip to ankle
+// sqrt(thigh^2 + shank^2 + 2 thigh shank cos(knee_flexion_max))) to standing at Troupe::stand.
+// Default-constructed: disabled (the paper's model has max_height_gap alone).
+class LegReach {
+ public:
+  LegReach() = default;
+  explicit LegReach(const Troupe& troupe);
+
+  bool enabled() const { return enabled_; }
+  // The most height difference between dancer d's plates at this spread (-infinity when the
+  // legs cannot span it at all; +infinity when disabled).
+  double max_gap(int dancer, double spread) const;
+  bool holds(int dancer, double spread, double gap) const { return gap <= max_gap(dancer, spread); }
+  double shortest(int dancer) const { return shortest_[dancer]; }  // hip to ankle, knee folded
+  double longest(int dancer) const { return longest_[dancer]; }    // standing
+
+ private:
+  bool enabled_ = false;
+  double shortest_[2] = {0.0, 0.0};
+  double longest_[2] = {0.0, 0.0};
+};
 
 // The farthest the dancers' feet midpoints may stand apart before the costume tears.
 double costume_separation(const Troupe& troupe);

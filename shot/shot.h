@@ -70,6 +70,7 @@ inline planner::Limits shot_limits() {
   l.min_separation = kShotMinSeparation;
   l.max_separation = planner::costume_separation(troupe);
   l.grip = planner::GripReach(troupe);
+  l.legs = planner::LegReach(troupe);
   return l;
 }
 

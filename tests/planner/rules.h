@@ -77,6 +77,7 @@ inline bool legal(const std::vector<P>& p, const lp::Limits& l, const Q& q) {
     const double spread = std::hypot(left[0] - right[0], left[1] - right[1]);
     if (spread < l.min_spread || spread > l.max_spread) return false;
     if (std::abs(left[2] - right[2]) > l.max_height_gap) return false;
+    if (!l.legs.holds(dancer, spread, std::abs(left[2] - right[2]))) return false;
     if (s.dx * (left[1] - right[1]) - s.dy * (left[0] - right[0]) <= 0) return false;
   }
   if (l.grip.enabled() && !l.grip.holds(s.sep, s.dz)) return false;

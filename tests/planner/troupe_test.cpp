@@ -2,9 +2,12 @@
 
 #include "planner/troupe.h"
 
+#include "planner/legality.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace lp = liondance::planner;
@@ -110,4 +113,58 @@ TEST(Troupe, HoldGripLeansOnlyAsFarAsItMust) {
   EXPECT_LT(near.lean, far.lean);
   const lp::GripPose beyond = lp::hold_grip(t, 2.0, 0.95, lo, hi, 0.8);
   EXPECT_GT(beyond.gap, 0.5);
+}
+
+// The legs' reach (L4 with the performers' model), from the knee's range and the stand.
+TEST(Troupe, TheLegsSpanWhatTheKneeAndTheStandAllow) {
+  const lp::Troupe troupe;
+  const lp::LegReach legs(troupe);
+  ASSERT_TRUE(legs.enabled());
+  EXPECT_FALSE(lp::LegReach().enabled());
+  EXPECT_EQ(lp::LegReach().max_gap(0, 0.5), std::numeric_limits<double>::infinity());
+  const lp::Performer& p = troupe.tail;
+  const double thigh = (lp::Proportions::kHip - lp::Proportions::kKnee) * p.height;
+  const double shank = (lp::Proportions::kKnee - lp::Proportions::kAnkle) * p.height;
+  // Feet together: from the knee folded to its range to standing.
+  EXPECT_NEAR(legs.longest(1), troupe.stand * p.leg(), 1e-12);
+  EXPECT_NEAR(legs.shortest(1),
+              std::hypot(thigh - shank * std::cos(lp::kRadiansPerDegree * 30.0),
+                         shank * std::sin(lp::kRadiansPerDegree * 30.0)),
+              1e-9);  // 150 degrees of flexion leave 30 between thigh and shank
+  EXPECT_NEAR(legs.max_gap(1, 0.0), legs.longest(1) - legs.shortest(1), 1e-12);
+  // Wider feet span less height, and beyond twice the leg nothing.
+  EXPECT_LT(legs.max_gap(1, 1.0), legs.max_gap(1, 0.5));
+  EXPECT_EQ(legs.max_gap(1, 2.0 * legs.longest(1) + 0.01),
+            -std::numeric_limits<double>::infinity());
+  // A folded knee reaching further: a wider range spans more.
+  lp::Troupe supple = troupe;
+  supple.knee_flexion_max = lp::kRadiansPerDegree * 160.0;
+  EXPECT_GT(lp::LegReach(supple).max_gap(1, 0.3), legs.max_gap(1, 0.3));
+  // Shorter dancers on the paper's default limits: a 1.5 m dancer cannot stand with its feet
+  // 1 m apart and 0.6 m (max_height_gap) apart in height.
+  lp::Troupe small = troupe;
+  small.tail.height = 1.5;
+  EXPECT_LT(lp::LegReach(small).max_gap(1, 1.0), lp::Limits{}.max_height_gap);
+  EXPECT_GT(legs.max_gap(1, 1.0), lp::Limits{}.max_height_gap);
+}
+
+TEST(Troupe, TheLegsReachIsACondition) {
+  lp::Limits limits;
+  lp::Troupe small;
+  small.head.height = 1.5;
+  small.tail.height = 1.5;
+  limits.legs = lp::LegReach(small);
+  // The head dancer on plates 0.95 m apart, one 0.55 m higher: within max_height_gap 0.6 but
+  // beyond a 1.5 m dancer's legs.
+  const lp::Piles piles{{1.5, 0.475, 1.0, 0.19},
+                        {1.5, -0.475, 1.55, 0.19},
+                        {0.5, 0.3, 1.0, 0.19},
+                        {0.5, -0.3, 1.0, 0.19}};
+  const lp::Configuration q{{0, 1, 2, 3}};
+  EXPECT_TRUE(lp::is_legal(piles, lp::Limits{}, q));
+  EXPECT_FALSE(lp::is_legal(piles, limits, q));
+  const auto v = lp::check_configuration(piles, limits, q);
+  ASSERT_EQ(v.size(), 1u) << lp::describe(v);
+  EXPECT_EQ(v[0].condition, lp::Condition::kFeet);
+  EXPECT_NE(v[0].detail.find("its legs span at most"), std::string::npos) << v[0].detail;
 }
