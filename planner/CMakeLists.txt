@@ -11,6 +11,7 @@ add_library(liondance_planner
   move.cpp
   plan_svg.cpp
   reach_svg.cpp
+  plan.cpp
   search.cpp
   troupe.cpp
 )
