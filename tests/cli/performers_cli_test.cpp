@@ -35,6 +35,15 @@ TEST(CliPerformers, JsonGivesTheGripIntervalByHeight) {
   EXPECT_GT(unreachable, 0);
   EXPECT_LE(j["tail_hips"][0].get<double>(), j["tail_hips"][1].get<double>());
   EXPECT_GT(j["costume_separation"].get<double>(), level);
+  // The legs' span from the knee's range: the ranges the animator's joint table reads, and a
+  // height difference that shrinks as the feet spread beyond half a metre.
+  EXPECT_EQ(j["knee_flexion_max_deg"].get<double>(), 150.0);
+  EXPECT_EQ(j["ankle_deg"]["dorsiflexion"].get<double>(), 45.0);
+  ASSERT_EQ(j["legs"].size(), 5u);
+  const double at_half = j["legs"][2]["tail_max_gap"].get<double>();
+  const double at_one = j["legs"][4]["tail_max_gap"].get<double>();
+  EXPECT_GT(at_half, at_one);
+  EXPECT_GT(at_one, 0.5);
 }
 
 TEST(CliPerformers, SvgDrawsTheRegionAndTheLimits) {
