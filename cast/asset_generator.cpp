@@ -233,6 +233,10 @@ CharacterAsset generate_dancer(const Skeleton& skeleton) {
 }
 
 CharacterAsset generate_lion_costume(const LionRig& bind) {
+  return generate_lion_costume(bind, default_costume_scheme());
+}
+
+CharacterAsset generate_lion_costume(const LionRig& bind, const CostumeScheme& scheme) {
   CharacterAsset asset;
   asset.name = "lion_costume";
 
@@ -255,7 +259,6 @@ CharacterAsset generate_lion_costume(const LionRig& bind) {
   for (std::size_t i = 0; i < std::size(targets); ++i)
     add_joint(asset, rig_target_name(targets[i]), parents[i], world, world[i]);
 
-  const CostumeScheme& scheme = default_costume_scheme();
   const int fur = add_material(asset, "lion_fur",
                                {scheme.head[0], scheme.head[1], scheme.head[2], 1.0f}, 0.85f);
   // The head (lion_head.h), modelled at its bind place.

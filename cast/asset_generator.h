@@ -5,6 +5,7 @@
 
 #include "anim/skeleton.h"
 #include "cast/character_asset.h"
+#include "cast/costume_pattern.h"
 #include "cast/lion_rig.h"
 
 namespace liondance::cast {
@@ -19,7 +20,9 @@ CharacterAsset generate_dancer(const anim::Skeleton& skeleton);
 // `bind` (costume_bind_rig). Primitives: the head's (add_lion_head, on lion_head and its parts),
 // "lion_cloth" (the body cloth from the head's back rim over both dancers to the tail) and
 // "lion_tail".
+// `scheme` colours the head and patterns the cloth (costume_pattern.h).
 CharacterAsset generate_lion_costume(const LionRig& bind);
+CharacterAsset generate_lion_costume(const LionRig& bind, const CostumeScheme& scheme);
 
 // The committed defaults (scenes/assets/dancer.glb and lion_costume.glb): both dancers of
 // make_skeleton()'s standard height, the costume bound in costume_bind_rig of those.

@@ -54,31 +54,45 @@ const std::vector<CostumeScheme>& costume_schemes() {
        {0.50f, 0.20f, 0.03f},
        {0.62f, 0.04f, 0.03f},
        {0.95f, 0.80f, 0.30f},
-       {0.80f, 0.10f, 0.06f}},
+       {0.80f, 0.10f, 0.06f},
+       {0.92f, 0.90f, 0.84f},
+       {0.95f, 0.80f, 0.42f}},
       {"guan_yu",
        {0.60f, 0.05f, 0.04f},
        {0.08f, 0.02f, 0.02f},
        {0.05f, 0.35f, 0.10f},
        {0.90f, 0.75f, 0.25f},
-       {0.70f, 0.06f, 0.05f}},
+       {0.70f, 0.06f, 0.05f},
+       {0.05f, 0.05f, 0.05f},
+       {0.08f, 0.30f, 0.10f}},
       {"zhang_fei",
        {0.05f, 0.05f, 0.05f},
        {0.45f, 0.45f, 0.45f},
        {0.85f, 0.85f, 0.80f},
        {0.60f, 0.05f, 0.04f},
-       {0.06f, 0.06f, 0.06f}},
+       {0.06f, 0.06f, 0.06f},
+       {0.90f, 0.90f, 0.88f},
+       {0.05f, 0.05f, 0.05f}},
       {"liu_bei",
        {0.90f, 0.75f, 0.20f},
        {0.85f, 0.85f, 0.80f},
        {0.70f, 0.08f, 0.06f},
        {0.10f, 0.30f, 0.60f},
-       {0.90f, 0.80f, 0.35f}},
+       {0.90f, 0.80f, 0.35f},
+       {0.95f, 0.93f, 0.88f},
+       {0.90f, 0.20f, 0.10f}},
   };
   return schemes;
 }
 
 const CostumeScheme& default_costume_scheme() {
   return costume_schemes().front();
+}
+
+const CostumeScheme* find_costume_scheme(const std::string& name) {
+  for (const CostumeScheme& s : costume_schemes())
+    if (s.name == name) return &s;
+  return nullptr;
 }
 
 TextureImage cloth_texture(const CostumeScheme& scheme, int width, int height) {

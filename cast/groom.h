@@ -58,9 +58,12 @@ struct GroomRegion {
   double colour_variation = 0.1;  // +-fraction per strand (half of it shared by its clump)
 };
 
-// The default groom of the generated cast (regions for primitives a shot's own characters lack
-// grow nothing).
+struct CostumeScheme;
+
+// The default groom of the generated cast, in the scheme's fur colours (regions for primitives a
+// shot's own characters lack grow nothing).
 std::vector<GroomRegion> default_groom_regions();
+std::vector<GroomRegion> default_groom_regions(const CostumeScheme& scheme);
 
 // A frame's fur: every strand's points at every motion step.
 struct Strands {

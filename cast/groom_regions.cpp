@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cast/costume_pattern.h"
 #include "cast/groom.h"
 #include "cast/lion_head.h"
 
@@ -16,12 +17,13 @@ double below(double x, double edge, double soft) {
   return 1.0 - smooth5((x - (edge - soft)) / soft);
 }
 
-constexpr std::array<float, 3> kWhite{0.92f, 0.90f, 0.84f};
-constexpr std::array<float, 3> kGold{0.95f, 0.80f, 0.42f};
-
 }  // namespace
 
 std::vector<GroomRegion> default_groom_regions() {
+  return default_groom_regions(default_costume_scheme());
+}
+
+std::vector<GroomRegion> default_groom_regions(const CostumeScheme& scheme) {
   std::vector<GroomRegion> regions;
 
   // The mane: over the back, top and sides of the head, behind the face, combed back and down.
@@ -44,7 +46,7 @@ std::vector<GroomRegion> default_groom_regions() {
   mane.curl_turns = 1.5;
   mane.radius_root = 0.0007;
   mane.radius_tip = 0.00015;
-  mane.colour = kWhite;
+  mane.colour = scheme.fur;
   regions.push_back(mane);
 
   // The beard: under the lower jaw, hanging down and a little forward; it opens with the jaw.
@@ -98,7 +100,7 @@ std::vector<GroomRegion> default_groom_regions() {
   fringe.clump = 0.3;
   fringe.curl_radius = 0.003;
   fringe.curl_turns = 2.0;
-  fringe.colour = kGold;
+  fringe.colour = scheme.fringe;
   regions.push_back(fringe);
 
   // The tail tuft: the outer half of the tail, streaming out along it.
@@ -115,7 +117,7 @@ std::vector<GroomRegion> default_groom_regions() {
   tail.clump = 0.7;
   tail.curl_radius = 0.005;
   tail.curl_turns = 1.0;
-  tail.colour = kWhite;
+  tail.colour = scheme.fur;
   regions.push_back(tail);
 
   // The dancers' trouser fur: the lower legs, hanging over the shoes.
@@ -135,7 +137,7 @@ std::vector<GroomRegion> default_groom_regions() {
     legs.curl_radius = 0.002;
     legs.curl_turns = 1.5;
     legs.radius_root = 0.0005;
-    legs.colour = kGold;
+    legs.colour = scheme.fringe;
     regions.push_back(legs);
   }
   return regions;

@@ -10,6 +10,7 @@
 
 #include "cast/asset_generator.h"
 #include "cast/gltf_io.h"
+#include "cast/groom.h"
 
 namespace liondance::cast {
 namespace {
@@ -63,6 +64,23 @@ TEST(CostumePattern, TheTextureAndSheenTravelThroughTheGlb) {
   EXPECT_EQ(mb.sheen_color, ma.sheen_color);
   EXPECT_EQ(mb.sheen_roughness, ma.sheen_roughness);
   EXPECT_GT(ma.sheen_color[0], 0.0f);
+}
+
+TEST(CostumePattern, ASchemeColoursTheHeadTheClothAndTheFur) {
+  const CostumeScheme* black = find_costume_scheme("zhang_fei");
+  ASSERT_NE(black, nullptr);
+  EXPECT_EQ(find_costume_scheme("no such lion"), nullptr);
+  const CharacterAsset a = generate_lion_costume(default_costume_bind_rig(), *black);
+  const auto material = [&](const char* name) {
+    return *std::find_if(a.materials.begin(), a.materials.end(),
+                         [&](const Material& m) { return m.name == name; });
+  };
+  EXPECT_EQ(material("lion_fur").base_color[0], black->head[0]);
+  EXPECT_EQ(material("lion_cloth").base_color_texture->name, "lion_cloth.zhang_fei");
+  for (const GroomRegion& r : default_groom_regions(*black))
+    if (r.name == "mane") {
+      EXPECT_EQ(r.colour, black->fur);
+    }
 }
 
 }  // namespace
