@@ -1,17 +1,22 @@
-// The cost of fur: one frame of a lit ground and sphere rendered with and without a patch of
-// 100 000 B-spline strands (6 points, 3 segments each) on the ground, as round tubes and as flat
-// ribbons, interleaved (without, round, flat, without, ...), and the time ratios.
-// docs/render.md has the table.
+// The cost of fur, each frame rendered with and without it, interleaved, and the time ratios
+// (docs/render.md has the tables):
+// - patch: a lit ground and sphere with a 1 m^2 patch of 100 000 B-spline strands (6 points, 3
+//   segments each), as round tubes and as flat ribbons;
+// - lion: the default shot's fur in count, basis and framing, 300 000 short flat linear strands
+//   over a lion-sized body seen from 7.5 m.
 //
-//   build/bin/fur_bench [--runs N] [--strands N] [--spp N] [--threads N] [--ppm fur.ppm]
+//   build/bin/fur_bench [--runs N] [--strands N] [--lion-strands N] [--spp N] [--threads N]
+//                       [--only patch|lion] [--ppm fur.ppm]
 //
-// --ppm writes the fur frame's beauty (clamped, gamma 2.2) for a look.
+// --ppm writes each fur frame's beauty (clamped, gamma 2.2) as <case>_fur.ppm for a look.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -109,6 +114,57 @@ lr::Scene scene(int strands, lr::Curves::Basis basis = lr::Curves::Basis::kRound
   return s;
 }
 
+// A lion-sized body (an ellipsoid 2.4 m long, 0.9 m tall, its centre 0.9 m up) with `strands`
+// flat linear strands of 6 points over its upper two thirds, 7-24 cm long, combed back and
+// drooping, 0.6 -> 0.1 mm radius: the default shot's fur (cast/groom_regions.cpp) in count,
+// length, basis and framing (7.5 m away, 1 m above the centre, 40 degrees).
+lr::Scene lion(int strands) {
+  const lr::Vec3 centre{0, 0.9f, 0}, radii{1.2f, 0.45f, 0.4f};
+  lr::Scene s = scene(0);
+  lr::Mesh body = sphere({0, 0, 0}, 1, 48, 96);
+  body.name = "body";
+  body.material = "cloth";
+  for (lr::Vec3& p : body.positions[0])
+    p = centre + lr::Vec3{p.x * radii.x, p.y * radii.y, p.z * radii.z};
+  s.meshes[1] = body;
+  lr::Material cloth;
+  cloth.name = "cloth";
+  cloth.base_colour = {0.8f, 0.5f, 0.15f};
+  cloth.roughness = 0.8f;
+  s.materials.push_back(cloth);
+  s.camera.camera_to_world =
+      lr::Mat4::look_at({4.5f, 1.9f, 6.0f}, centre, {0, 1, 0});  // 7.5 m from the centre
+  if (strands == 0) return s;
+
+  lr::Curves c;
+  c.name = "fur";
+  c.material = "fur";
+  c.basis = lr::Curves::Basis::kFlatLinear;
+  c.control_points.resize(1);
+  c.control_points[0].reserve(size_t(strands) * 6);
+  c.points_per_strand.assign(size_t(strands), 6);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0, 1);
+  const lr::Vec3 comb{-1, 0, 0}, down{0, -1, 0};
+  for (int i = 0; i < strands; ++i) {
+    // A uniform direction on the sphere with y > -1/3, stretched onto the ellipsoid
+    const float y = -1.0f / 3 + 4.0f / 3 * u(rng), f = 2 * lr::kPi * u(rng);
+    const float rxz = std::sqrt(std::max(0.0f, 1 - y * y));
+    const lr::Vec3 d{rxz * std::cos(f), y, rxz * std::sin(f)};
+    const lr::Vec3 root = centre + lr::Vec3{d.x * radii.x, d.y * radii.y, d.z * radii.z};
+    const lr::Vec3 n = lr::normalize(lr::Vec3{d.x / radii.x, d.y / radii.y, d.z / radii.z});
+    const float length = 0.07f + 0.17f * u(rng);
+    for (int k = 0; k < 6; ++k) {
+      const float t = float(k) / 5;
+      const lr::Vec3 p = root + (n * t + comb * (0.5f * t * t) + down * (0.3f * t * t)) * length;
+      c.control_points[0].push_back({p, 0.0006f * (1 - t) + 0.0001f * t});
+    }
+    c.colours.push_back({0.9f, 0.6f + 0.3f * u(rng), 0.2f});
+  }
+  s.curves = {c};
+  return s;
+}
+
 void write_ppm(const std::string& path, const lr::Film& film) {
   FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return;
@@ -125,51 +181,91 @@ void write_ppm(const std::string& path, const lr::Film& film) {
   std::fclose(f);
 }
 
+struct Case {
+  const char* name;
+  lr::Scene scene;
+  lr::RenderSettings settings;
+  int baseline;  // the case its time is divided by
+  // Persistent: one Renderer for all runs, so the first run builds and later runs refit (as a
+  // shot's frames do); otherwise a fresh Renderer (a build) every run.
+  std::unique_ptr<lr::Renderer> renderer;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 3, strands = 100000, spp = 16, threads = 0;
-  std::string ppm;
+  int runs = 3, strands = 100000, lion_strands = 300000, spp = 8, threads = 0;
+  lr::RenderSettings lion_settings;  // the default shot's 640 x 360, 16 spp
+  std::string ppm, only;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--runs")
       runs = std::atoi(argv[i + 1]);
     else if (a == "--strands")
       strands = std::atoi(argv[i + 1]);
+    else if (a == "--lion-strands")
+      lion_strands = std::atoi(argv[i + 1]);
     else if (a == "--spp")
       spp = std::atoi(argv[i + 1]);
+    else if (a == "--lion-spp")
+      lion_settings.spp = std::atoi(argv[i + 1]);
     else if (a == "--threads")
       threads = std::atoi(argv[i + 1]);
     else if (a == "--ppm")
       ppm = argv[i + 1];
+    else if (a == "--only")
+      only = argv[i + 1];  // "patch" or "lion"
   }
   lr::RenderSettings settings;
   settings.width = 320;
   settings.height = 180;
   settings.spp = spp;
   settings.threads = threads;
-  const lr::Scene bare = scene(0), round = scene(strands),
-                  flat = scene(strands, lr::Curves::Basis::kFlatBSpline);
-  const char* names[3] = {"no fur", "round", "flat"};
-  std::printf("%d strands, %dx%d, %d spp, %d runs each, interleaved\n", strands, settings.width,
-              settings.height, spp, runs);
-  double total[3] = {0, 0, 0};
+  lion_settings.threads = threads;
+  std::vector<Case> cases;
+  if (only != "lion") {
+    cases.push_back({"patch, no fur", scene(0), settings, -1, nullptr});
+    cases.push_back({"patch, round B-spline", scene(strands), settings, 0, nullptr});
+    cases.push_back({"patch, flat B-spline", scene(strands, lr::Curves::Basis::kFlatBSpline),
+                     settings, 0, nullptr});
+  }
+  if (only != "patch") {
+    const int base = int(cases.size());
+    cases.push_back({"lion, no fur", lion(0), lion_settings, -1, std::make_unique<lr::Renderer>()});
+    cases.push_back({"lion, flat linear", lion(lion_strands), lion_settings, base,
+                     std::make_unique<lr::Renderer>()});
+  }
+  std::printf("patch: %d strands, %dx%d, %d spp; lion: %d strands, %dx%d, %d spp; %d runs\n",
+              strands, settings.width, settings.height, spp, lion_strands, lion_settings.width,
+              lion_settings.height, lion_settings.spp, runs);
+  std::vector<double> first(cases.size(), 0), later(cases.size(), 0);
   for (int r = 0; r < runs; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      const lr::Scene* s = k == 0 ? &bare : k == 1 ? &round : &flat;
+    for (size_t k = 0; k < cases.size(); ++k) {
+      Case& c = cases[k];
       const auto t0 = std::chrono::steady_clock::now();
-      const lr::RenderResult result = lr::render(*s, settings);
+      const lr::RenderResult result =
+          c.renderer ? c.renderer->render(c.scene, c.settings) : lr::render(c.scene, c.settings);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      total[k] += seconds;
-      std::printf("%-8s %.3f s (build %.3f s), %.2f M rays, %llu triangles, %llu curves\n",
-                  names[k], seconds, result.stats.build_seconds, double(result.stats.rays) * 1e-6,
+      (r == 0 ? first : later)[k] += seconds;
+      std::printf("%-22s %.3f s (%s %.3f s), %.2f M rays, %llu triangles, %llu curves\n", c.name,
+                  seconds, result.stats.refitted ? "refit" : "build", result.stats.build_seconds,
+                  double(result.stats.rays) * 1e-6,
                   static_cast<unsigned long long>(result.stats.triangles),
                   static_cast<unsigned long long>(result.stats.curves));
-      if (k == 1 && r == 0 && !ppm.empty()) write_ppm(ppm, result.film);
+      if (r == 0 && !ppm.empty() && c.baseline >= 0)
+        write_ppm(std::to_string(k) + "_" + ppm, result.film);
     }
   }
-  std::printf("round fur / no fur: %.2f, flat fur / no fur: %.2f\n", total[1] / total[0],
-              total[2] / total[0]);
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const Case& c = cases[k];
+    if (c.baseline < 0) continue;
+    const size_t b = size_t(c.baseline);
+    std::printf("%-22s / %s: first run %.2f", c.name, cases[b].name, first[k] / first[b]);
+    if (runs > 1)
+      std::printf(", later runs %.2f (%s)", later[k] / later[b],
+                  c.renderer ? "refits, summed" : "builds, summed");
+    std::printf("\n");
+  }
   return 0;
 }
