@@ -41,6 +41,15 @@ struct CameraProblem {
 CameraProblem camera_problem(const shot::CameraInput& c, const std::array<double, 3>& eye,
                              const std::array<double, 3>& target) {
   const bool fixed = c.mode == shot::CameraInput::Mode::kFixed;
+  if (c.mode == shot::CameraInput::Mode::kKeyed) {
+    const auto reach = [](const std::array<double, 3>& p) {
+      return std::all_of(p.begin(), p.end(), [](double v) { return std::isfinite(v); });
+    };
+    if (!reach(eye) || !reach(target) ||
+        !(render::length(y_up(eye[0], eye[1], eye[2]) - y_up(target[0], target[1], target[2])) > 0))
+      return {"/camera/keys", "the keyed camera's position and the point it looks at meet"};
+    return {};
+  }
   const auto reachable = [](const std::array<double, 3>& p) {
     return std::all_of(p.begin(), p.end(),
                        [](double v) { return std::abs(v) <= double(render::kMaxCoordinate); });
@@ -71,9 +80,38 @@ render::Material fur_material(const cast::GroomRegion& region, const render::RGB
   m.base_colour = dye;
   m.hair.melanin = 0.0f;
   m.hair.dye = dye;
-  m.hair.longitudinal_roughness = 0.35f;
-  m.hair.azimuthal_roughness = 0.5f;
+  m.hair.longitudinal_roughness = 0.55f;  // costume fur is coarse: broad, soft highlights
+  m.hair.azimuthal_roughness = 0.7f;
   return m;
+}
+
+// The keyed camera at time t: each of position and look_at a cubic Hermite spline through the
+// keys, its tangents Catmull-Rom's for uneven times ((p[i+1] - p[i-1]) / (t[i+1] - t[i-1])),
+// zero at the first and last key (the move eases in and out); held before and after them. C1.
+std::pair<std::array<double, 3>, std::array<double, 3>> keyed_camera(
+    const std::vector<shot::CameraKey>& keys, double t) {
+  if (t <= keys.front().time) return {keys.front().position, keys.front().look_at};
+  if (t >= keys.back().time) return {keys.back().position, keys.back().look_at};
+  std::size_t i = 0;
+  while (i + 2 < keys.size() && t >= keys[i + 1].time)
+    ++i;
+  const shot::CameraKey &a = keys[i], &b = keys[i + 1];
+  const double h = b.time - a.time, u = (t - a.time) / h;
+  const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
+  const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
+  auto tangent = [&](std::size_t k, std::array<double, 3> shot::CameraKey::*field, int axis) {
+    if (k == 0 || k + 1 == keys.size()) return 0.0;
+    return ((keys[k + 1].*field)[axis] - (keys[k - 1].*field)[axis]) /
+           (keys[k + 1].time - keys[k - 1].time);
+  };
+  auto spline = [&](std::array<double, 3> shot::CameraKey::*field) {
+    std::array<double, 3> out;
+    for (int k = 0; k < 3; ++k)
+      out[k] = h00 * (a.*field)[k] + h10 * h * tangent(i, field, k) + h01 * (b.*field)[k] +
+               h11 * h * tangent(i + 1, field, k);
+    return out;
+  };
+  return {spline(&shot::CameraKey::position), spline(&shot::CameraKey::look_at)};
 }
 
 }  // namespace
@@ -113,6 +151,7 @@ struct Production::Impl {
   std::pair<std::array<double, 3>, std::array<double, 3>> camera_at(double t) const {
     const shot::CameraInput& c = shot.camera;
     if (c.mode == shot::CameraInput::Mode::kFixed) return {c.position, c.look_at};
+    if (c.mode == shot::CameraInput::Mode::kKeyed) return keyed_camera(c.keys, t);
     std::array<double, 3> target = smoothed_centre(t);
     for (int k = 0; k < 3; ++k)
       target[k] += c.aim_offset[k];
@@ -187,7 +226,10 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
   } catch (const std::exception& e) {
     throw ProductionError(shot.file + ": /output/colour_config: " + e.what(), 2);
   }
-  d.stage = make_stage(shot, *d.cast, *d.colour);
+  const auto a = d.centre(0.0), b = d.centre(d.performance->duration());
+  d.path_heading = (a[0] == b[0] && a[1] == b[1]) ? 0.0 : std::atan2(b[1] - a[1], b[0] - a[0]);
+  d.stage =
+      make_stage(shot, *d.cast, *d.colour, d.camera_at(0.5 * d.performance->duration()).first);
   {
     const std::string lin = d.colour->linear_rec709(), work = d.colour->working_space();
     for (int i = 0; i < 3; ++i) {
@@ -248,8 +290,6 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
       throw shot::ShotError(shot.file, shot.lighting.sky.pointer, shot.lighting.sky.line, e.what());
     }
   }
-  const auto a = d.centre(0.0), b = d.centre(d.performance->duration());
-  d.path_heading = (a[0] == b[0] && a[1] == b[1]) ? 0.0 : std::atan2(b[1] - a[1], b[0] - a[0]);
   // A camera that cannot render is bad input, said before any frame (the follow camera's
   // offsets are the same at every frame; the lion stays within reach)
   const auto [eye, target] = d.camera_at(0.0);
@@ -376,8 +416,12 @@ render::Scene Production::scene(int frame) const {
   cam.f_stop = float(c.f_stop);
   if (c.focus_distance > 0) {
     cam.focus_distance = float(c.focus_distance);
-  } else {  // on the lion: its centre's depth along the view axis
-    const auto l = d.centre(t);
+  } else {  // on the lion (its centre) or its head prop: that point's depth along the view axis
+    std::array<double, 3> l = d.centre(t);
+    if (c.focus == shot::CameraInput::Focus::kLionHead) {
+      const anim::Vec3 head = cast::lion_rig_at(perf, t).anchors[cast::kAnchorLionHead].translation;
+      l = {head.x, head.y, head.z};
+    }
     const double dx = l[0] - eye[0], dy = l[1] - eye[1], dz = l[2] - eye[2];
     const double vx = target[0] - eye[0], vy = target[1] - eye[1], vz = target[2] - eye[2];
     const double vl = std::sqrt(vx * vx + vy * vy + vz * vz);

@@ -28,7 +28,7 @@ class LookReader : public FieldReader {
     only(v, p,
          {"mode", "position", "look_at", "distance", "height", "azimuth_degrees",
           "smoothing_seconds", "aim_offset", "focal_length_mm", "sensor_height_mm", "f_stop",
-          "focus_distance", "type"});
+          "focus_distance", "focus", "keys", "type"});
     const char* mode_key = v.find("mode") ? "mode" : "type";
     field(v, p, mode_key, [&](const JsonValue& x, const std::string& at) {
       const std::string& m = string(x, at);
@@ -36,8 +36,28 @@ class LookReader : public FieldReader {
         c.mode = CameraInput::Mode::kFollow;
       else if (m == "fixed")
         c.mode = CameraInput::Mode::kFixed;
+      else if (m == "keyed")
+        c.mode = CameraInput::Mode::kKeyed;
       else
-        fail(at, x.line, "unknown camera mode \"" + m + "\" (use follow or fixed)");
+        fail(at, x.line, "unknown camera mode \"" + m + "\" (use follow, fixed or keyed)");
+    });
+    // Keys make a keyed camera unless the mode says otherwise.
+    field(v, p, "keys", [&](const JsonValue& x, const std::string& at) {
+      if (!v.find(mode_key)) c.mode = CameraInput::Mode::kKeyed;
+      c.keys = keys(x, at);
+    });
+    if (c.mode == CameraInput::Mode::kKeyed && !v.find("keys"))
+      report(p + "/keys", v.line, "a keyed camera needs keys: at least 2 of them");
+    if (c.mode != CameraInput::Mode::kKeyed && !c.keys.empty())
+      report(p + "/keys", v.find("keys")->line, "keys are for a keyed camera (mode \"keyed\")");
+    field(v, p, "focus", [&](const JsonValue& x, const std::string& at) {
+      const std::string& f = string(x, at);
+      if (f == "lion")
+        c.focus = CameraInput::Focus::kLion;
+      else if (f == "lion_head")
+        c.focus = CameraInput::Focus::kLionHead;
+      else
+        fail(at, x.line, "unknown focus \"" + f + "\" (use lion or lion_head)");
     });
     auto position = [&](std::array<double, 3>& out) {
       return [&](const JsonValue& x, const std::string& at) {
@@ -67,6 +87,50 @@ class LookReader : public FieldReader {
         fail(at, x.line, "expected 0 (pinhole) or an f-stop of at least 0.5");
     });
     field(v, p, "focus_distance", number(c.focus_distance, 0, 1e5));
+    if (v.find("focus") && c.focus_distance > 0)
+      report(p + "/focus", v.find("focus")->line,
+             "give focus (a tracked subject) or focus_distance (metres), not both");
+  }
+
+  // camera.keys: at least two, each finite, their times strictly increasing.
+  std::vector<CameraKey> keys(const JsonValue& x, const std::string& p) const {
+    expect(x, Kind::kArray, p);
+    if (x.elements.size() < 2)
+      fail(p, x.line, "expected at least 2 camera keys, got " + std::to_string(x.elements.size()));
+    std::vector<CameraKey> out;
+    bool all = true;
+    for (std::size_t i = 0; i < x.elements.size(); ++i) {
+      const JsonValue& e = x.elements[i];
+      const std::string q = pointer_append(p, i);
+      CameraKey key;
+      all = attempt([&] {
+              expect(e, Kind::kObject, q);
+              only(e, q, {"time", "position", "look_at"});
+              bool ok =
+                  attempt([&] { key.time = number_in(member(e, q, "time"), q + "/time", 0, 1e6); });
+              ok = attempt([&] {
+                     key.position =
+                         vec3(member(e, q, "position"), q + "/position", -kMaxMetres, kMaxMetres);
+                   }) &&
+                   ok;
+              ok = attempt([&] {
+                     key.look_at =
+                         vec3(member(e, q, "look_at"), q + "/look_at", -kMaxMetres, kMaxMetres);
+                   }) &&
+                   ok;
+              if (!ok) return;
+              if (key.position == key.look_at)
+                fail(q + "/look_at", e.line, "look_at is the key's position");
+              if (!out.empty() && !(key.time > out.back().time))
+                fail(q + "/time", e.find("time")->line,
+                     "camera keys must be sorted by time: " + number_text(key.time) +
+                         " does not come after " + number_text(out.back().time));
+            }) &&
+            all;
+      out.push_back(key);
+    }
+    if (!all) out.clear();
+    return out;
   }
 
   // An emitted colour (a light's tint, the sky's radiance).
@@ -137,8 +201,8 @@ class LookReader : public FieldReader {
   void sky(const JsonValue& s, const std::string& q, SkyInput& sky) const {
     expect(s, Kind::kObject, q);
     only(s, q,
-         {"type", "zenith", "horizon", "ground", "colour", "intensity", "image",
-          "rotation_degrees"});
+         {"type", "zenith", "horizon", "ground", "colour", "intensity", "image", "rotation_degrees",
+          "model", "turbidity"});
     const bool typed = field(s, q, "type", [&](const JsonValue& x, const std::string& at) {
       const std::string& t = string(x, at);
       if (t == "gradient")
@@ -147,10 +211,26 @@ class LookReader : public FieldReader {
         sky.type = SkyInput::Type::kUniform;
       else if (t == "image")
         sky.type = SkyInput::Type::kImage;
+      else if (t == "preetham" || t == "physical")
+        sky.type = SkyInput::Type::kPreetham;
       else if (t == "none")
         sky.type = SkyInput::Type::kNone;
       else
-        fail(at, x.line, "unknown sky \"" + t + "\" (use gradient, uniform, image or none)");
+        fail(at, x.line,
+             "unknown sky \"" + t +
+                 "\" (use gradient, uniform, image, preetham (or physical) or none)");
+    });
+    // {"type": "physical", "model": "preetham"} says the same as {"type": "preetham"}: the
+    // one physical model there is.
+    field(s, q, "model", [&](const JsonValue& x, const std::string& at) {
+      if (string(x, at) != "preetham")
+        fail(at, x.line, "unknown sky model \"" + x.text + "\" (use preetham)");
+      if (!s.find("type")) sky.type = SkyInput::Type::kPreetham;
+      if (sky.type != SkyInput::Type::kPreetham)
+        fail(at, x.line, "a model is for a physical sky (type \"preetham\" or \"physical\")");
+    });
+    field(s, q, "turbidity", [&](const JsonValue& x, const std::string& at) {
+      sky.turbidity = number_in(x, at, 1.7, 10);
     });
     field(s, q, "zenith", emitted(sky.zenith));
     field(s, q, "horizon", emitted(sky.horizon));
@@ -170,6 +250,66 @@ class LookReader : public FieldReader {
     });
     if (typed && imaged && sky.type == SkyInput::Type::kImage && sky.image.empty())
       report(q + "/image", s.line, "a sky of type image needs an image (a lat-long EXR)");
+  }
+
+  void set(const JsonValue& v, SetInput& set) const {
+    const std::string p = "/set";
+    expect(v, Kind::kObject, p);
+    only(v, p, {"floor", "backdrop"});
+    field(v, p, "floor",
+          [&](const JsonValue& x, const std::string& at) { floor(x, at, set.floor); });
+    field(v, p, "backdrop",
+          [&](const JsonValue& x, const std::string& at) { backdrop(x, at, set.backdrop); });
+  }
+
+  void floor(const JsonValue& v, const std::string& p, FloorInput& f) const {
+    expect(v, Kind::kObject, p);
+    only(v, p, {"type", "colour", "board_width", "board_length"});
+    field(v, p, "type", [&](const JsonValue& x, const std::string& at) {
+      const std::string& t = string(x, at);
+      if (t == "plain")
+        f.type = FloorInput::Type::kPlain;
+      else if (t == "wood")
+        f.type = FloorInput::Type::kWood;
+      else if (t == "painted")
+        f.type = FloorInput::Type::kPainted;
+      else
+        fail(at, x.line, "unknown floor \"" + t + "\" (use plain, wood or painted)");
+    });
+    field(v, p, "colour",
+          [&](const JsonValue& x, const std::string& at) { f.colour = vec3(x, at, 0, 1); });
+    field(v, p, "board_width", [&](const JsonValue& x, const std::string& at) {
+      f.board_width = number_in(x, at, 0.02, 2);
+    });
+    field(v, p, "board_length", [&](const JsonValue& x, const std::string& at) {
+      f.board_length = number_in(x, at, 0.1, 20);
+    });
+  }
+
+  void backdrop(const JsonValue& v, const std::string& p, BackdropInput& b) const {
+    expect(v, Kind::kObject, p);
+    only(v, p, {"type", "colour", "height", "distance", "azimuth_degrees"});
+    field(v, p, "type", [&](const JsonValue& x, const std::string& at) {
+      const std::string& t = string(x, at);
+      if (t == "none")
+        b.type = BackdropInput::Type::kNone;
+      else if (t == "wall")
+        b.type = BackdropInput::Type::kWall;
+      else if (t == "cyclorama")
+        b.type = BackdropInput::Type::kCyclorama;
+      else
+        fail(at, x.line, "unknown backdrop \"" + t + "\" (use none, wall or cyclorama)");
+    });
+    field(v, p, "colour", reflectance(b.colour));
+    field(v, p, "height", [&](const JsonValue& x, const std::string& at) {
+      b.height = number_in(x, at, 0.5, 100);
+    });
+    field(v, p, "distance", [&](const JsonValue& x, const std::string& at) {
+      b.distance = number_in(x, at, 0.5, 1000);
+    });
+    field(v, p, "azimuth_degrees", [&](const JsonValue& x, const std::string& at) {
+      b.azimuth_degrees = number_in(x, at, -360, 360);
+    });
   }
 
   void render(const JsonValue& v, RenderInput& r) const {
@@ -261,6 +401,7 @@ void read_look(const JsonValue& root, Shot& shot, Problems& problems) {
           [&](const JsonValue& v, const std::string&) { r.camera(v, shot.camera); });
   r.field(root, "", "lighting",
           [&](const JsonValue& v, const std::string&) { r.lighting(v, shot.lighting); });
+  r.field(root, "", "set", [&](const JsonValue& v, const std::string&) { r.set(v, shot.set); });
   r.field(root, "", "render",
           [&](const JsonValue& v, const std::string&) { r.render(v, shot.render); });
   r.field(root, "", "output",

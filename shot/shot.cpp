@@ -93,9 +93,9 @@ std::string plural(std::size_t n, const char* word) {
 constexpr double kMaxMetres = 1e6;
 
 // The top level's fields; "$schema" and "description" are there for editors and people.
-const std::vector<std::string_view> kTopLevel = {"piles",  "layout",  "lion",       "fps",
-                                                 "frames", "camera",  "lighting",   "render",
-                                                 "output", "$schema", "description"};
+const std::vector<std::string_view> kTopLevel = {"piles",  "layout", "lion",     "fps",
+                                                 "frames", "camera", "lighting", "set",
+                                                 "render", "output", "$schema",  "description"};
 
 // Turns the line-annotated JSON tree into a PlannerInput; every problem names the field.
 class Reader : public detail::FieldReader {

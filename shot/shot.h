@@ -1,13 +1,14 @@
 #pragma once
 // The shot file: what a user writes, read into the value structs each stage takes.
-// Sections: piles or layout, lion (planner, rhythm, characters), fps, camera, lighting, render,
-// output (docs/shot.md, scenes/shot.schema.json). An unknown field anywhere is an error (with
-// the closest known name); the top level also takes "$schema" and "description" (strings).
+// Sections: piles or layout, lion (planner, rhythm, characters), fps, camera, lighting, set,
+// render, output (docs/shot.md, scenes/shot.schema.json). An unknown field anywhere is an error
+// (with the closest known name); the top level also takes "$schema" and "description" (strings).
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -104,8 +105,20 @@ struct AnimationInput {
 // centre framed from `distance` away at `azimuth_degrees` round it (0 = looking along +x,
 // measured from the lion's path direction when `relative` is set) and `height` above it,
 // smoothed over `smoothing_seconds` so the frame does not jitter with each step.
+// A key of a keyed camera (camera.keys): where the camera is and what it looks at, `time`
+// seconds after the performance starts.
+struct CameraKey {
+  double time = 0.0;
+  std::array<double, 3> position{0.0, 0.0, 0.0};
+  std::array<double, 3> look_at{0.0, 0.0, 1.0};
+
+  friend bool operator==(const CameraKey&, const CameraKey&) = default;
+};
+
 struct CameraInput {
-  enum class Mode { kFollow, kFixed };
+  enum class Mode { kFollow, kFixed, kKeyed };
+  // What a lens with focus_distance 0 focuses on: the lion's centre or its head prop.
+  enum class Focus { kLion, kLionHead };
   Mode mode = Mode::kFollow;
   std::array<double, 3> position{-4.0, -6.0, 3.5};  // kFixed
   std::array<double, 3> look_at{2.5, 0.0, 2.0};     // kFixed
@@ -114,10 +127,12 @@ struct CameraInput {
   double azimuth_degrees = -65.0;                   // kFollow
   double smoothing_seconds = 1.5;                   // kFollow
   std::array<double, 3> aim_offset{0.0, 0.0, 0.0};  // kFollow: added to the aim point
+  std::vector<CameraKey> keys;                      // kKeyed: at least 2, times increasing
   double focal_length_mm = 35.0;
   double sensor_height_mm = 24.0;
   double f_stop = 0.0;          // 0: pinhole
-  double focus_distance = 0.0;  // 0: focus on the lion
+  double focus_distance = 0.0;  // 0: focus on `focus`
+  Focus focus = Focus::kLion;
 
   friend bool operator==(const CameraInput&, const CameraInput&) = default;
 };
@@ -134,7 +149,7 @@ struct SunInput {
 };
 
 struct SkyInput {
-  enum class Type { kGradient, kUniform, kImage, kNone };
+  enum class Type { kGradient, kUniform, kImage, kPreetham, kNone };
   Type type = Type::kGradient;
   std::array<double, 3> zenith{0.16, 0.26, 0.50};
   std::array<double, 3> horizon{0.62, 0.55, 0.50};
@@ -143,7 +158,8 @@ struct SkyInput {
   double intensity = 1.0;
   std::string image;  // kImage: a lat-long HDR (EXR), relative to the shot file
   double rotation_degrees = 0.0;
-  std::string pointer;  // where the image was given
+  double turbidity = 3.0;  // kPreetham: haze, in the fit's [1.7, 10]
+  std::string pointer;     // where the image was given
   int line = 0;
 
   friend bool operator==(const SkyInput&, const SkyInput&) = default;
@@ -167,6 +183,39 @@ struct LightingInput {
   std::array<double, 3> ground_colour{0.30, 0.26, 0.22};  // the floor under the poles
 
   friend bool operator==(const LightingInput&, const LightingInput&) = default;
+};
+
+// The set round the poles (set.floor, set.backdrop). Poles are steel, plates rubber-topped.
+struct FloorInput {
+  enum class Type { kPlain, kWood, kPainted };
+  Type type = Type::kPlain;
+  // The floor's base colour; unset: lighting.ground_colour (plain, painted) or a warm oak (wood).
+  std::optional<std::array<double, 3>> colour;
+  double board_width = 0.14;  // metres across a board
+  double board_length = 2.4;  // metres along it
+
+  friend bool operator==(const FloorInput&, const FloorInput&) = default;
+};
+
+// A backdrop behind the poles as the camera sees them: a wall, or a cyclorama (a wall that
+// sweeps into the floor in a cove, so no corner shows).
+struct BackdropInput {
+  enum class Type { kNone, kWall, kCyclorama };
+  Type type = Type::kNone;
+  std::array<double, 3> colour{0.45, 0.42, 0.40};
+  double height = 6.0;    // metres
+  double distance = 5.0;  // metres beyond the farthest pole
+  // Compass direction from the poles' centre to the backdrop; unset: opposite the camera.
+  std::optional<double> azimuth_degrees;
+
+  friend bool operator==(const BackdropInput&, const BackdropInput&) = default;
+};
+
+struct SetInput {
+  FloorInput floor;
+  BackdropInput backdrop;
+
+  friend bool operator==(const SetInput&, const SetInput&) = default;
 };
 
 struct RenderInput {
@@ -205,6 +254,7 @@ struct Shot {
   AnimationInput animation;
   CameraInput camera;
   LightingInput lighting;
+  SetInput set;
   RenderInput render;
   OutputInput output;
 
