@@ -17,6 +17,8 @@ constexpr double kCorridorMargin = 0.05;  // piles this near the straight path a
 // The feet leave and land over this long (at most 0.3 of the flight): zero velocity at contact,
 // and short enough that a leg at take-off extension stays within reach while its foot follows.
 constexpr double kFootBlend = 0.09;
+constexpr double kLandingReach = 0.12;     // metres of the pelvis's fall the feet reach over
+constexpr double kLandingBlendMin = 0.03;  // seconds: the feet still land without a snap
 // The push and the absorption: their length follows from the depth and the speed (the pelvis
 // then moves one way only), within these bounds.
 constexpr double kPhaseMin = 0.12;
@@ -59,7 +61,13 @@ Vec3 sole_at(const FlightPath& p, double airtime, int side, double dt) {
   Vec3 attached = ballistic(p, airtime, dt) + lerp(from, to, smooth5(s));
   attached.z += p.tuck * bump3(s);
   const double blend = std::min(kFootBlend, 0.3 * airtime);
-  const double w_off = smooth5(dt / blend), w_land = smooth5((airtime - dt) / blend);
+  // A fast descent closes on the plate quickly: the feet reach for it only over the last
+  // kLandingReach of the fall, or the legs would be stretched past their length holding them
+  // there while the pelvis is still coming down.
+  const double falling = std::max(0.0, -velocity_at(p, airtime, airtime).z);
+  const double land_blend =
+      std::clamp(kLandingReach / std::max(falling, 1e-9), kLandingBlendMin, blend);
+  const double w_off = smooth5(dt / blend), w_land = smooth5((airtime - dt) / land_blend);
   return attached + (1.0 - w_off) * (p.sole_from[side] - attached) +
          (1.0 - w_land) * (p.sole_to[side] - attached);
 }

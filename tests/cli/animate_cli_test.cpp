@@ -100,10 +100,9 @@ TEST(CliAnimate, ACompetitionSetAtRealSpacingIsCrossedWithJumpsHeldTogether) {
   expect_real_set_held_together("3");
 }
 
-// Known failure (docs/anim.md, Status): on seed 1 the tail dancer's hands come 54 mm off the
-// belt for 20 ms before the landing of the lion's jump off the crest (step 6), 4 mm past the
-// report's 50 mm.
-TEST(CliAnimate, DISABLED_RealSpacingSeed1HoldsTheBeltOverTheCrest) {
+// Seed 1 jumps onto and off a pole 0.68 m above its neighbour at the crest: the hardest set of
+// the first sixteen for the grip (docs/anim.md, Status).
+TEST(CliAnimate, RealSpacingSeed1HoldsTheBeltOverTheCrest) {
   expect_real_set_held_together("1");
 }
 
