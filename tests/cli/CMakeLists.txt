@@ -7,5 +7,6 @@ add_dependencies(animate_cli_test liondance)
 
 # liondance render (runs the binary on a tiny shot: frames, resume after a kill, errors).
 liondance_test(render_cli_test SOURCES render_cli_test.cpp render_extremes_cli_test.cpp
+  set_sky_cli_test.cpp
   LIBS liondance::pipeline nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 add_dependencies(render_cli_test liondance)
