@@ -191,7 +191,7 @@ double write_sheet(const AnimateArgs& args, const shot::Shot& shot, const anim::
     SheetFrame f;
     f.label = fmt::format("t {:.2f} s{}", t, i == in_air ? " (in the air)" : "");
     f.meshes.push_back(piles);
-    const cast::LionRig rig = cast::lion_rig(perf.pose_at(t));
+    const cast::LionRig rig = cast::lion_rig_at(perf, t);  // the head acting too
     for (const cast::CastMember& member : cast.members())
       for (cast::SkinnedMesh& m :
            cast::skin(*member.character, rig, cast::SkinMethod::kLinear, member.prefix)) {
