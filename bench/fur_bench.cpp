@@ -10,6 +10,7 @@
 //
 // --ppm writes each fur frame's beauty (clamped, gamma 2.2) as <case>_fur.ppm for a look.
 
+#include <sys/resource.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -181,6 +182,15 @@ void write_ppm(const std::string& path, const lr::Film& film) {
   std::fclose(f);
 }
 
+// User + system CPU seconds of the process so far: steadier than the wall clock when other jobs
+// share the cores.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 struct Case {
   const char* name;
   lr::Scene scene;
@@ -238,21 +248,26 @@ int main(int argc, char** argv) {
   std::printf("patch: %d strands, %dx%d, %d spp; lion: %d strands, %dx%d, %d spp; %d runs\n",
               strands, settings.width, settings.height, spp, lion_strands, lion_settings.width,
               lion_settings.height, lion_settings.spp, runs);
-  std::vector<double> first(cases.size(), 0), later(cases.size(), 0);
+  std::vector<double> first(cases.size(), 0), later(cases.size(), 0), first_cpu(cases.size(), 0),
+      later_cpu(cases.size(), 0);
   for (int r = 0; r < runs; ++r) {
     for (size_t k = 0; k < cases.size(); ++k) {
       Case& c = cases[k];
       const auto t0 = std::chrono::steady_clock::now();
+      const double cpu0 = cpu_seconds();
       const lr::RenderResult result =
           c.renderer ? c.renderer->render(c.scene, c.settings) : lr::render(c.scene, c.settings);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double cpu = cpu_seconds() - cpu0;
       (r == 0 ? first : later)[k] += seconds;
-      std::printf("%-22s %.3f s (%s %.3f s), %.2f M rays, %llu triangles, %llu curves\n", c.name,
-                  seconds, result.stats.refitted ? "refit" : "build", result.stats.build_seconds,
-                  double(result.stats.rays) * 1e-6,
-                  static_cast<unsigned long long>(result.stats.triangles),
-                  static_cast<unsigned long long>(result.stats.curves));
+      (r == 0 ? first_cpu : later_cpu)[k] += cpu;
+      std::printf(
+          "%-22s %.3f s, cpu %.3f s (%s %.3f s), %.2f M rays, %llu triangles, %llu curves\n",
+          c.name, seconds, cpu, result.stats.refitted ? "refit" : "build",
+          result.stats.build_seconds, double(result.stats.rays) * 1e-6,
+          static_cast<unsigned long long>(result.stats.triangles),
+          static_cast<unsigned long long>(result.stats.curves));
       if (r == 0 && !ppm.empty() && c.baseline >= 0)
         write_ppm(std::to_string(k) + "_" + ppm, result.film);
     }
@@ -261,10 +276,11 @@ int main(int argc, char** argv) {
     const Case& c = cases[k];
     if (c.baseline < 0) continue;
     const size_t b = size_t(c.baseline);
-    std::printf("%-22s / %s: first run %.2f", c.name, cases[b].name, first[k] / first[b]);
+    std::printf("%-22s / %s: first run %.2f (cpu %.2f)", c.name, cases[b].name, first[k] / first[b],
+                first_cpu[k] / first_cpu[b]);
     if (runs > 1)
-      std::printf(", later runs %.2f (%s)", later[k] / later[b],
-                  c.renderer ? "refits, summed" : "builds, summed");
+      std::printf(", later runs %.2f (cpu %.2f; %s)", later[k] / later[b],
+                  later_cpu[k] / later_cpu[b], c.renderer ? "refits, summed" : "builds, summed");
     std::printf("\n");
   }
   return 0;
