@@ -49,6 +49,8 @@ CurvesData prepare_curves(const Curves& curves) {
   const int order = basis_order(curves.basis);
   const bool bezier = curves.basis == Curves::Basis::kRoundBezier;
   uint64_t first = 0;
+  data.segments.reserve(n);  // a strand has fewer segments than points
+  data.segment_strand.reserve(n);
   for (size_t i = 0; i < curves.points_per_strand.size(); ++i) {
     const uint32_t k = curves.points_per_strand[i];
     const auto strand_fail = [&](const std::string& what) {

@@ -1,7 +1,6 @@
 #include "render/embree_curves.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace liondance::render {
 
@@ -43,9 +42,9 @@ RTCGeometryType curve_type(Curves::Basis basis) {
 
 }  // namespace
 
-void copy_curve_points(RTCGeometry geom, unsigned step, const std::vector<CurvePoint>& points) {
-  void* dst = rtcGetGeometryBufferData(geom, RTC_BUFFER_TYPE_VERTEX, step);
-  std::memcpy(dst, points.data(), points.size() * sizeof(CurvePoint));
+void share_curve_points(RTCGeometry geom, unsigned step, const std::vector<CurvePoint>& points) {
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, step, RTC_FORMAT_FLOAT4, points.data(),
+                             0, sizeof(CurvePoint), points.size());
 }
 
 RTCGeometry make_curve_geometry(RTCDevice device, const CurvesData& curves,
@@ -53,11 +52,8 @@ RTCGeometry make_curve_geometry(RTCDevice device, const CurvesData& curves,
   RTCGeometry geom = rtcNewGeometry(device, curve_type(curves.basis));
   const unsigned steps = unsigned(curves.points.size());
   rtcSetGeometryTimeStepCount(geom, steps);
-  for (unsigned s = 0; s < steps; ++s) {
-    rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, s, RTC_FORMAT_FLOAT4, sizeof(CurvePoint),
-                            curves.points[s].size());
-    copy_curve_points(geom, s, curves.points[s]);
-  }
+  for (unsigned s = 0; s < steps; ++s)
+    share_curve_points(geom, s, curves.points[s]);
   auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
       geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(uint32_t), curves.segments.size()));
   std::copy(curves.segments.begin(), curves.segments.end(), idx);

@@ -20,13 +20,14 @@ struct SkipContext {
   float distance = 0;
 };
 
-// A new committed Embree curve geometry for `curves`: one FLOAT4 vertex buffer per time step, a
-// UINT index buffer of each segment's first control point, the skip filter for intersect and
-// occlusion rays.
+// A new committed Embree curve geometry for `curves`: its points shared (not copied) as one
+// FLOAT4 vertex buffer per time step, so `curves` must outlive the geometry; a UINT index buffer
+// of each segment's first control point; the skip filter for intersect and occlusion rays.
 RTCGeometry make_curve_geometry(RTCDevice device, const CurvesData& curves,
                                 RTCBuildQuality quality);
 
-// Copies one time step's points into a curve geometry's vertex buffer (for refits).
-void copy_curve_points(RTCGeometry geom, unsigned step, const std::vector<CurvePoint>& points);
+// Points a curve geometry's vertex buffer of one time step at `points` (for refits); they must
+// outlive the geometry or the next call.
+void share_curve_points(RTCGeometry geom, unsigned step, const std::vector<CurvePoint>& points);
 
 }  // namespace liondance::render

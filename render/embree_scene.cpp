@@ -273,10 +273,9 @@ void EmbreeAccel::build(const Scene& scene) {
     for (size_t i = 0; i < curves.size(); ++i) {
       if (d.curves_geometry[i] != RTC_INVALID_GEOMETRY_ID) {
         RTCGeometry geom = rtcGetGeometry(d.top, d.curves_geometry[i]);
-        for (unsigned step = 0; step < curves[i].points.size(); ++step) {
-          copy_curve_points(geom, step, curves[i].points[step]);
-          rtcUpdateGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, step);
-        }
+        // The new points are shared; moving them into frame_curves keeps their storage
+        for (unsigned step = 0; step < curves[i].points.size(); ++step)
+          share_curve_points(geom, step, curves[i].points[step]);
         rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_REFIT);
         rtcCommitGeometry(geom);
       }
