@@ -54,6 +54,7 @@ struct RenderArgs {
   bool preview = false;
   bool no_preview = false;
   bool quiet = false;
+  bool no_fur = false;
   std::string log;
 };
 
@@ -142,6 +143,7 @@ int run_render(const RenderArgs& args) {
       return bad_input("--seed must be in 0..2147483647, got '" + args.seed + "'");
     shot.render.seed = std::uint32_t(*seed);
   }
+  if (args.no_fur) shot.render.fur = false;
   if (!args.output.empty()) {
     const std::string problem = shot::output_pattern_problem(args.output);
     if (!problem.empty()) return bad_input("--output: " + problem);
@@ -413,6 +415,7 @@ Runner add_render_command(CLI::App& app) {
   sub->add_option("--log", args->log,
                   "JSON-lines log (default: <output folder>/<shot>.render.jsonl)");
   sub->add_flag("-q,--quiet", args->quiet, "No progress output");
+  sub->add_flag("--no-fur", args->no_fur, "Render without the fur (the shot's render.fur off)");
   return [args] { return run_render(*args); };
 }
 

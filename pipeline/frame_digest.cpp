@@ -66,6 +66,7 @@ std::string render_part(const shot::RenderInput& r) {
     aovs += a + ",";
   p.add("aovs", aovs).add("shutter", r.shutter).add("motion_steps", r.motion_steps);
   p.add("seed", std::to_string(r.seed)).add("half", r.half).add("compression", r.compression);
+  p.add("fur", r.fur);
   return p.hex();
 }
 

@@ -67,12 +67,6 @@ CameraProblem camera_problem(const shot::CameraInput& c, const std::array<double
   return {};
 }
 
-// Fur is on unless LIONDANCE_FUR=off (a stand-in for a shot field that turns it off).
-bool fur_enabled() {
-  const char* v = std::getenv("LIONDANCE_FUR");
-  return !(v && (std::string(v) == "off" || std::string(v) == "0"));
-}
-
 // The hair material of a fur region: dyed fibres (the strands' colours replace the dye).
 render::Material fur_material(const cast::GroomRegion& region, const render::RGB& dye) {
   render::Material m;
@@ -270,7 +264,7 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
         }
       }
     }
-  if (fur_enabled()) {
+  if (shot.render.fur) {
     d.groom = std::make_unique<cast::Groom>(*d.cast);
     for (const cast::GroomRegion& r : d.groom->regions()) {
       if (std::any_of(d.fur_materials.begin(), d.fur_materials.end(),

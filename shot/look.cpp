@@ -317,7 +317,7 @@ class LookReader : public FieldReader {
     expect(v, Kind::kObject, p);
     only(v, p,
          {"width", "height", "spp", "bounces", "aovs", "shutter", "motion_steps", "seed", "half",
-          "compression", "threads"});
+          "compression", "threads", "fur"});
     auto whole = [&](int& out, int lo, int hi) {
       return [&, lo, hi](const JsonValue& x, const std::string& at) {
         out = integer_in(x, at, lo, hi);
@@ -336,6 +336,7 @@ class LookReader : public FieldReader {
     field(v, p, "half",
           [&](const JsonValue& x, const std::string& at) { r.half = boolean(x, at); });
     field(v, p, "threads", whole(r.threads, 0, 4096));
+    field(v, p, "fur", [&](const JsonValue& x, const std::string& at) { r.fur = boolean(x, at); });
     field(v, p, "compression", [&](const JsonValue& x, const std::string& at) {
       r.compression = string(x, at);
       static constexpr std::string_view kKnown[] = {"zip", "piz", "dwaa", "none"};

@@ -230,6 +230,7 @@ struct RenderInput {
   bool half = true;
   std::string compression = "zip";
   int threads = 0;
+  bool fur = true;  // the costume's and the trousers' fur (cast/groom.h); `render --no-fur`
 
   friend bool operator==(const RenderInput&, const RenderInput&) = default;
 };

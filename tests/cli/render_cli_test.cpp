@@ -253,6 +253,25 @@ TEST(RenderCli, ResumeRendersStaleFramesAgain) {
       << r.err;
 }
 
+// --no-fur renders the frame without curves, and a frame rendered so is stale for the shot's
+// own setting (the fur is on by default).
+TEST(RenderCli, NoFurRendersWithoutCurvesAndTheDigestKnows) {
+  TempDir dir;
+  write_file(dir / "tiny.json", kTinyShot);
+  Result r = run(dir.path(), {"render", "tiny.json", "--frames", "1", "--no-fur", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  auto lines = log_lines(dir / "out/tiny.render.jsonl");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0]["curves"].get<std::uint64_t>(), 0u);
+  EXPECT_GT(lines[0]["triangles"].get<std::uint64_t>(), 1000u);
+  r = run(dir.path(), {"render", "tiny.json", "--frames", "1", "--resume", "--no-preview"});
+  ASSERT_EQ(r.code, 0) << describe(r);
+  EXPECT_TRUE(contains(r.err, "is stale (rendered with other render settings")) << r.err;
+  lines = log_lines(dir / "out/tiny.render.jsonl");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_GT(lines[1]["curves"].get<std::uint64_t>(), 300000u);
+}
+
 // A log that cannot be written is an error naming it, not a quietly short log.
 TEST(RenderCli, ALogWriteFailureIsAnError) {
   TempDir dir;

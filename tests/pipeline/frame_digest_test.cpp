@@ -54,6 +54,9 @@ TEST(FrameDigest, EachPartThatDecidesPixelsIsNamed) {
   s.render.compression = "piz";
   EXPECT_EQ(reason(base, s), "rendered with other render settings");
   s = base;
+  s.render.fur = false;  // render --no-fur
+  EXPECT_EQ(reason(base, s), "rendered with other render settings");
+  s = base;
   s.lighting.sun.colour[2] = 0.9;
   EXPECT_EQ(reason(base, s), "rendered with other lighting");
   s = base;

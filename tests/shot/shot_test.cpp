@@ -393,6 +393,16 @@ TEST(ShotErrors, WrongTypes) {
       "/lion/costs/climb", 10);
 }
 
+TEST(ParseShot, FurIsOnUnlessTheRenderTurnsItOff) {
+  EXPECT_TRUE(parse_shot(kBase, "t.json").render.fur);
+  const std::string off =
+      edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0]}, "render": {"fur": false)");
+  EXPECT_FALSE(parse_shot(off, "t.json").render.fur);
+  EXPECT_SHOT_ERROR(
+      edit(R"("goal": [3, 2, 1, 0])", R"("goal": [3, 2, 1, 0]}, "render": {"fur": "no")"),
+      "/render/fur", 10);
+}
+
 TEST(ShotErrors, PileIndices) {
   ShotError e = error_of(edit("[3, 2, 1, 0]", "[3, 2, 25, 0]"));
   EXPECT_EQ(e.pointer(), "/lion/start/2");
