@@ -277,7 +277,7 @@ Stage make_stage(const shot::Shot& shot, const cast::Cast& cast, const render::C
   pole.name = kPoleMaterial;
   pole.base_colour = working({0.56f, 0.57f, 0.58f});
   pole.metallic = 1.0f;
-  pole.roughness = 0.38f;
+  pole.roughness = 0.55f;
   render::Material plate;
   plate.name = kPlateMaterial;
   plate.base_colour = working({0.025f, 0.024f, 0.023f});
