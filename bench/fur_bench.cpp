@@ -6,7 +6,8 @@
 //   over a lion-sized body seen from 7.5 m.
 //
 //   build/bin/fur_bench [--runs N] [--strands N] [--lion-strands N] [--spp N] [--threads N]
-//                       [--only patch|lion] [--ppm fur.ppm]
+//                       [--lion-spp N] [--lion-width N] [--lion-height N] [--only patch|lion]
+//                       [--ppm fur.ppm]
 //
 // --ppm writes each fur frame's beauty (clamped, gamma 2.2) as <case>_fur.ppm for a look.
 
@@ -118,8 +119,10 @@ lr::Scene scene(int strands, lr::Curves::Basis basis = lr::Curves::Basis::kRound
 // A lion-sized body (an ellipsoid 2.4 m long, 0.9 m tall, its centre 0.9 m up) with `strands`
 // flat linear strands of 6 points over its upper two thirds, 7-24 cm long, combed back and
 // drooping, 0.6 -> 0.1 mm radius: the default shot's fur (cast/groom_regions.cpp) in count,
-// length, basis and framing (7.5 m away, 1 m above the centre, 40 degrees).
+// length, basis and framing (7.5 m away, 1 m above the centre, 40 degrees), and, as the shot's
+// motion_steps 2 and shutter 0.5, body and fur given two time steps 3 cm apart.
 lr::Scene lion(int strands) {
+  const lr::Vec3 step{0.03f, 0, 0};
   const lr::Vec3 centre{0, 0.9f, 0}, radii{1.2f, 0.45f, 0.4f};
   lr::Scene s = scene(0);
   lr::Mesh body = sphere({0, 0, 0}, 1, 48, 96);
@@ -127,6 +130,9 @@ lr::Scene lion(int strands) {
   body.material = "cloth";
   for (lr::Vec3& p : body.positions[0])
     p = centre + lr::Vec3{p.x * radii.x, p.y * radii.y, p.z * radii.z};
+  body.positions.push_back(body.positions[0]);
+  for (lr::Vec3& p : body.positions[1])
+    p = p + step;
   s.meshes[1] = body;
   lr::Material cloth;
   cloth.name = "cloth";
@@ -135,6 +141,7 @@ lr::Scene lion(int strands) {
   s.materials.push_back(cloth);
   s.camera.camera_to_world =
       lr::Mat4::look_at({4.5f, 1.9f, 6.0f}, centre, {0, 1, 0});  // 7.5 m from the centre
+  s.camera.shutter_close = 0.5f;
   if (strands == 0) return s;
 
   lr::Curves c;
@@ -162,6 +169,9 @@ lr::Scene lion(int strands) {
     }
     c.colours.push_back({0.9f, 0.6f + 0.3f * u(rng), 0.2f});
   }
+  c.control_points.push_back(c.control_points[0]);
+  for (lr::CurvePoint& p : c.control_points[1])
+    p.position = p.position + step;
   s.curves = {c};
   return s;
 }
@@ -205,7 +215,7 @@ struct Case {
 
 int main(int argc, char** argv) {
   int runs = 3, strands = 100000, lion_strands = 300000, spp = 8, threads = 0;
-  lr::RenderSettings lion_settings;  // the default shot's 640 x 360, 16 spp
+  lr::RenderSettings lion_settings;  // 640 x 360, 16 spp (the default shot: 1920 x 1080)
   std::string ppm, only;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -219,6 +229,10 @@ int main(int argc, char** argv) {
       spp = std::atoi(argv[i + 1]);
     else if (a == "--lion-spp")
       lion_settings.spp = std::atoi(argv[i + 1]);
+    else if (a == "--lion-width")
+      lion_settings.width = std::atoi(argv[i + 1]);
+    else if (a == "--lion-height")
+      lion_settings.height = std::atoi(argv[i + 1]);
     else if (a == "--threads")
       threads = std::atoi(argv[i + 1]);
     else if (a == "--ppm")
