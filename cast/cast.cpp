@@ -1,6 +1,9 @@
 #include "cast/cast.h"
 
+#include <functional>
+
 #include "cast/asset_generator.h"
+#include "cast/costume_pattern.h"
 #include "cast/gltf_io.h"
 
 namespace liondance::cast {
@@ -16,8 +19,9 @@ std::vector<CastMember> Cast::members() const {
 
 namespace {
 
-Character bind_character(const std::optional<CharacterSource>& source, CharacterAsset (*generate)(),
-                         RigTarget::Part own, const LionRig& rest) {
+Character bind_character(const std::optional<CharacterSource>& source,
+                         const std::function<CharacterAsset()>& generate, RigTarget::Part own,
+                         const LionRig& rest) {
   if (!source) {
     // Through the .glb bytes, as the committed files are read: the same data either way.
     const CharacterAsset generated = generate();
@@ -36,8 +40,14 @@ Cast make_cast(const Performance& performance, const CastSources& sources) {
                              dancer_rest_rig(hs)),
               bind_character(sources.tail_dancer, default_dancer_asset, RigTarget::kTailDancer,
                              dancer_rest_rig(ts)),
-              bind_character(sources.costume, default_costume_asset, RigTarget::kHeadDancer,
-                             costume_bind_rig(hs, ts))};
+              bind_character(
+                  sources.costume,
+                  [&] {
+                    return generate_lion_costume(
+                        default_costume_bind_rig(),
+                        sources.scheme ? *sources.scheme : default_costume_scheme());
+                  },
+                  RigTarget::kHeadDancer, costume_bind_rig(hs, ts))};
 }
 
 }  // namespace liondance::cast

@@ -13,6 +13,8 @@
 
 namespace liondance::cast {
 
+struct CostumeScheme;  // costume_pattern.h
+
 // A user's character: a .glb / .gltf path and the map from its joint names to rig targets.
 struct CharacterSource {
   std::filesystem::path asset;
@@ -21,6 +23,8 @@ struct CharacterSource {
 
 struct CastSources {
   std::optional<CharacterSource> head_dancer, tail_dancer, costume;  // nullopt: generated
+  // The generated costume's colours (costume_pattern.h); nullptr: the default scheme.
+  const CostumeScheme* scheme = nullptr;
 };
 
 struct Cast {

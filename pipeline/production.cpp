@@ -10,6 +10,7 @@
 
 #include "anim/performance.h"
 #include "cast/cast.h"
+#include "cast/costume_pattern.h"
 #include "cast/groom.h"
 #include "cast/lion_rig.h"
 #include "cast/skinning.h"
@@ -265,7 +266,10 @@ Production::Production(const shot::Shot& shot, const std::filesystem::path& cach
       }
     }
   if (shot.render.fur) {
-    d.groom = std::make_unique<cast::Groom>(*d.cast);
+    const cast::CostumeScheme* scheme =
+        shot.animation.scheme.empty() ? nullptr : cast::find_costume_scheme(shot.animation.scheme);
+    d.groom = std::make_unique<cast::Groom>(
+        *d.cast, scheme ? cast::default_groom_regions(*scheme) : cast::default_groom_regions());
     for (const cast::GroomRegion& r : d.groom->regions()) {
       if (std::any_of(d.fur_materials.begin(), d.fur_materials.end(),
                       [&](const render::Material& m) { return m.name == r.material; }))
@@ -458,6 +462,17 @@ cast::CastSources cast_sources(const shot::Shot& shot) {
   sources.head_dancer = source(chars.count("dancer") ? "dancer" : "head_dancer");
   sources.tail_dancer = source(chars.count("dancer") ? "dancer" : "tail_dancer");
   sources.costume = source("costume");
+  if (!shot.animation.scheme.empty()) {
+    sources.scheme = cast::find_costume_scheme(shot.animation.scheme);
+    if (!sources.scheme) {
+      std::string names;
+      for (const cast::CostumeScheme& s : cast::costume_schemes())
+        names += (names.empty() ? "" : ", ") + s.name;
+      throw shot::ShotError(shot.file, shot.animation.scheme_pointer, shot.animation.scheme_line,
+                            "unknown costume scheme \"" + shot.animation.scheme + "\" (use " +
+                                names + ")");
+    }
+  }
   return sources;
 }
 

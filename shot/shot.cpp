@@ -111,7 +111,8 @@ class Reader : public detail::FieldReader {
     if (lion && !attempt([&] { expect(*lion, Kind::kObject, "/lion"); })) lion = nullptr;
     const std::size_t before_limits = problem_count();
     if (lion) {
-      only(*lion, "/lion", {"start", "goal", "limits", "costs", "rhythm", "characters", "finish"});
+      only(*lion, "/lion",
+           {"start", "goal", "limits", "costs", "rhythm", "characters", "finish", "scheme"});
       field(*lion, "/lion", "finish", [&](const JsonValue& v, const std::string& at) {
         const std::string& name = string(v, at);
         const std::optional<planner::Finish> finish = planner::finish_from_name(name);
@@ -165,6 +166,10 @@ class Reader : public detail::FieldReader {
     if (!lion || lion->kind != Kind::kObject) return a;
     field(*lion, "/lion", "rhythm",
           [&](const JsonValue& v, const std::string& at) { a.rhythm = read_rhythm(v, at); });
+    field(*lion, "/lion", "scheme", [&](const JsonValue& v, const std::string& at) {
+      a.scheme = string(v, at);
+      a.scheme_line = v.line;
+    });
     field(*lion, "/lion", "characters", [&](const JsonValue& v, const std::string& at) {
       a.characters = read_characters(v, at);
     });

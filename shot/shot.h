@@ -99,6 +99,11 @@ struct AnimationInput {
   double fps = 24.0;
   // Keys "head_dancer", "tail_dancer", "dancer" (both dancers) and "costume".
   std::map<std::string, CharacterInput> characters;
+  // lion.scheme: the generated costume's colours (cast/costume_pattern.h names them; the
+  // pipeline checks the name and blames scheme_pointer / scheme_line). Empty: the default.
+  std::string scheme;
+  std::string scheme_pointer = "/lion/scheme";
+  int scheme_line = 0;
 };
 
 // The camera (world z up, metres, like the planner's piles). A follow camera keeps the lion's

@@ -253,6 +253,21 @@ TEST(RenderCli, ResumeRendersStaleFramesAgain) {
       << r.err;
 }
 
+// The shot picks the costume's colour scheme: another scheme, other pixels.
+TEST(RenderCli, TheShotPicksTheCostumeScheme) {
+  TempDir dir;
+  std::string black = kTinyShot;
+  black.replace(black.find("\"fps\": 12,"), 10,
+                "\"fps\": 12, \"lion\": {\"scheme\": \"zhang_fei\"},");
+  write_file(dir / "tiny.json", kTinyShot);
+  write_file(dir / "black.json", black);
+  for (const char* shot : {"tiny.json", "black.json"}) {
+    const Result r = run(dir.path(), {"render", shot, "--frames", "1", "--no-fur", "--no-preview"});
+    ASSERT_EQ(r.code, 0) << describe(r);
+  }
+  EXPECT_NE(pixels_of(dir / "out/tiny.0001.exr"), pixels_of(dir / "out/black.0001.exr"));
+}
+
 // --no-fur renders the frame without curves, and a frame rendered so is stale for the shot's
 // own setting (the fur is on by default).
 TEST(RenderCli, NoFurRendersWithoutCurvesAndTheDigestKnows) {
@@ -417,6 +432,9 @@ TEST(RenderCli, BadShotFieldsAndFrameListsExit2NamingTheField) {
       {R"({"layout": {"kind": "grid"},
   "lion": {"characters": {"costume": "junk.glb"}}})",
        "bad.json:2: /lion/characters/costume: "},
+      {R"({"layout": {"kind": "grid"},
+  "lion": {"scheme": "tartan"}})",
+       "bad.json:2: /lion/scheme: unknown costume scheme \"tartan\" (use red_gold, guan_yu"},
       {R"({"layout": {"kind": "grid"}, "frames": "1-3,2"})",
        "bad.json:1: /frames: frame list \"1-3,2\": item \"2\": frame 2 is already"},
   };
