@@ -468,9 +468,9 @@ cast::CastSources cast_sources(const shot::Shot& shot) {
       std::string names;
       for (const cast::CostumeScheme& s : cast::costume_schemes())
         names += (names.empty() ? "" : ", ") + s.name;
-      throw shot::ShotError(shot.file, shot.animation.scheme_pointer, shot.animation.scheme_line,
-                            "unknown costume scheme \"" + shot.animation.scheme + "\" (use " +
-                                names + ")");
+      throw shot::ShotError(
+          shot.file, shot.animation.scheme_pointer, shot.animation.scheme_line,
+          "unknown costume scheme \"" + shot.animation.scheme + "\" (use " + names + ")");
     }
   }
   return sources;
