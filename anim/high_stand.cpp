@@ -387,17 +387,7 @@ DancerPoses Performance::evaluate_high_stand(double t) const {
   out.heel_raise[3] = heel[1];
   out.unreached = out.unreached_by[0] + out.unreached_by[1];
 
-  // Anchors for the costume.
-  Anchors& a = out.anchors;
-  a.lion_head = prop;
-  a.head_left_shoulder = out.world[0][kLShoulder].translation;
-  a.head_right_shoulder = out.world[0][kRShoulder].translation;
-  a.head_pelvis = out.world[0][kPelvis];
-  a.tail_pelvis = out.world[1][kPelvis];
-  const double k = tail.scale();
-  a.tail_back = out.world[1][kChest].apply({-0.15 * k, 0.0, 0.5 * tail.offsets[kHead].z});
-  a.tail_point = out.world[1][kPelvis].apply({-0.20 * k, 0.0, 0.05 * k});
-  a.grip = grips;
+  out.anchors = costume_anchors(tail, out.world, prop, grips);
   return out;
 }
 

@@ -443,4 +443,20 @@ void head_arm_targets(const Skeleton& head, const KeyPosture& k, const Transform
   }
 }
 
+Anchors costume_anchors(const Skeleton& tail,
+                        const std::array<std::array<Transform, kJointCount>, 2>& world,
+                        const Transform& lion_head, const std::array<Vec3, 2>& grips) {
+  Anchors a;
+  a.lion_head = lion_head;
+  a.head_left_shoulder = world[0][kLShoulder].translation;
+  a.head_right_shoulder = world[0][kRShoulder].translation;
+  a.head_pelvis = world[0][kPelvis];
+  a.tail_pelvis = world[1][kPelvis];
+  const double k = tail.scale();
+  a.tail_back = world[1][kChest].apply({-0.15 * k, 0.0, 0.5 * tail.offsets[kHead].z});
+  a.tail_point = world[1][kPelvis].apply({-0.20 * k, 0.0, 0.05 * k});
+  a.grip = grips;
+  return a;
+}
+
 }  // namespace liondance::anim::posture

@@ -128,6 +128,11 @@ void keep_hips_in_band(KeyPosture& k, double plates, double low, double high);
 void hips_to_the_belt(const Skeleton& tail, KeyPosture& k, const std::array<Vec3, 2>& grips,
                       double plates, double low, double high, PelvisBounds legs, double hip_room);
 
+// The points and frames the costume rides on, from both dancers' posed joints.
+Anchors costume_anchors(const Skeleton& tail,
+                        const std::array<std::array<Transform, kJointCount>, 2>& world,
+                        const Transform& lion_head, const std::array<Vec3, 2>& grips);
+
 // The lion-head prop for the head dancer's trunk, `beats` into the shot.
 Transform lion_head(const Skeleton& head, const KeyPosture& k, double beats, double exaggeration);
 // The head dancer's hands on the lion head's handles.

@@ -36,6 +36,7 @@ using anim::Vec3;
 
 namespace {
 
+using detail::add_material;
 using detail::Bone;
 using detail::PartBuilder;
 using detail::Ring;
@@ -71,17 +72,6 @@ void add_joint(CharacterAsset& asset, const std::string& name, int parent,
   j.rest_local = to_mat4f(parent >= 0 ? inverse(world[parent]) * t : t);
   j.inverse_bind = to_mat4f(inverse(t));
   asset.joints.push_back(j);
-}
-
-int add_material(CharacterAsset& asset, const std::string& name, std::array<float, 4> colour,
-                 float roughness, float metallic = 0.0f) {
-  Material m;
-  m.name = name;
-  m.base_color = colour;
-  m.metallic = metallic;
-  m.roughness = roughness;
-  asset.materials.push_back(m);
-  return static_cast<int>(asset.materials.size()) - 1;
 }
 
 constexpr int kSegments = 16;

@@ -21,6 +21,7 @@ using anim::rotate;
 using anim::smooth5;
 using anim::Transform;
 using anim::Vec3;
+using detail::add_material;
 using detail::PartBuilder;
 
 namespace {
@@ -79,17 +80,6 @@ void append(SkinPrimitive& into, const SkinPrimitive& part) {
   into.weights.insert(into.weights.end(), part.weights.begin(), part.weights.end());
   for (std::uint32_t i : part.indices)
     into.indices.push_back(base + i);
-}
-
-int add_material(CharacterAsset& asset, const char* name, std::array<float, 4> colour,
-                 float roughness, float metallic = 0.0f) {
-  Material m;
-  m.name = name;
-  m.base_color = colour;
-  m.metallic = metallic;
-  m.roughness = roughness;
-  asset.materials.push_back(m);
-  return static_cast<int>(asset.materials.size()) - 1;
 }
 
 }  // namespace

@@ -295,4 +295,15 @@ void skin_rigid(SkinPrimitive& primitive, int joint) {
   skin_with(primitive, [joint](std::size_t, Vec3) { return WeightCandidates{{joint, 1.0}}; });
 }
 
+int add_material(CharacterAsset& asset, const std::string& name, std::array<float, 4> colour,
+                 float roughness, float metallic) {
+  Material m;
+  m.name = name;
+  m.base_color = colour;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  asset.materials.push_back(m);
+  return static_cast<int>(asset.materials.size()) - 1;
+}
+
 }  // namespace liondance::cast::detail

@@ -2,6 +2,7 @@
 // Internal to the asset generator: builds triangle primitives out of swept tubes, ellipsoids
 // and parametric sheets, and skins them with smooth distance-based weights.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -63,5 +64,9 @@ void skin_rigid(SkinPrimitive& primitive, int joint);
 using WeightCandidates = std::vector<std::pair<int, double>>;
 void skin_with(SkinPrimitive& primitive,
                const std::function<WeightCandidates(std::size_t, anim::Vec3)>& candidates);
+
+// A plain metallic-roughness material appended to the asset; returns its index.
+int add_material(CharacterAsset& asset, const std::string& name, std::array<float, 4> colour,
+                 float roughness, float metallic = 0.0f);
 
 }  // namespace liondance::cast::detail
