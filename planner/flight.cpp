@@ -42,15 +42,16 @@ LionFlight lion_flight(const Piles& piles, const Configuration& from, const Conf
   return f;
 }
 
-std::vector<double> flight_moments(const LionFlight& flight) {
+FlightMoments flight_moments(const LionFlight& flight) {
   // Together, the dancers keep their relative motion in a straight line: mid-flight stands for
   // the flight. A lag bends it where the tail dancer leaves and where the head dancer lands.
-  std::vector<double> s{0.5 * flight.span()};
+  FlightMoments s;
+  s.at[s.count++] = 0.5 * flight.span();
   if (flight.lag > 0.0) {
     for (int i = 1; i <= kFlightSamples; ++i)
-      if (2 * i != kFlightSamples + 1) s.push_back(flight.span() * i / (kFlightSamples + 1));
-    s.push_back(flight.lag);  // the tail dancer leaves
-    s.push_back(1.0);         // the head dancer lands
+      if (2 * i != kFlightSamples + 1) s.at[s.count++] = flight.span() * i / (kFlightSamples + 1);
+    s.at[s.count++] = flight.lag;  // the tail dancer leaves
+    s.at[s.count++] = 1.0;         // the head dancer lands
   }
   return s;
 }

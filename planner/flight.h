@@ -5,7 +5,8 @@
 // flights; the animator's flights (anim/flight.h) take their airtime and their lag from here.
 // docs/planner.md, "The lion's jump in the air".
 
-#include <vector>
+#include <array>
+#include <cstddef>
 
 #include "planner/configuration.h"
 #include "planner/pile.h"
@@ -44,6 +45,16 @@ LionFlight lion_flight(const Piles& piles, const Configuration& from, const Conf
 // straight line (the same parabola under both) and mid-flight is the paper-like check
 // (docs/planner.md says what it misses).
 inline constexpr int kFlightSamples = 7;  // odd: the middle one is mid-flight
-std::vector<double> flight_moments(const LionFlight& flight);
+// At most mid-flight, the other evenly spaced ones, the tail dancer's take-off and the head
+// dancer's landing; held in place (the search checks a flight per jump it generates).
+struct FlightMoments {
+  std::array<double, kFlightSamples + 2> at{};
+  std::size_t count = 0;
+  const double* begin() const { return at.data(); }
+  const double* end() const { return at.data() + count; }
+  std::size_t size() const { return count; }
+  double operator[](std::size_t i) const { return at[i]; }
+};
+FlightMoments flight_moments(const LionFlight& flight);
 
 }  // namespace liondance::planner

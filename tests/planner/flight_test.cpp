@@ -49,7 +49,7 @@ TEST(Flight, BothDancersFlyTheLongerAirtimeTheTailDancerBehind) {
   }
   EXPECT_TRUE(leaves && lands && middle);
   // Without a lag, mid-flight alone.
-  const std::vector<double> together = lp::flight_moments(lp::lion_flight(piles, from, to, 0.0));
+  const lp::FlightMoments together = lp::flight_moments(lp::lion_flight(piles, from, to, 0.0));
   ASSERT_EQ(together.size(), 1u);
   EXPECT_EQ(together[0], 0.5);
 }
